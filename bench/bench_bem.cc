@@ -240,7 +240,9 @@ BENCHMARK(BM_FlapArray)
 // frequency is the sweep's divided by 11 (the frequency-independent Rankine parts are assembled
 // once per sweep, BemCache). range(0): depth [m] (0: deep water), range(1): threads, range(2):
 // mirror planes (1) or use_symmetry = false (0). Counters:
-// per_frequency_s (wall), user_per_frequency_s (user CPU time of the process, all threads).
+// per_frequency_s (wall), user_per_frequency_s (user CPU time of the process, all threads),
+// assembly_per_frequency_s and solve_per_frequency_s (wall, the solver's own split: set-up and
+// influence matrices; linear solve; the rest is the coefficients).
 void BM_FinePairSweep(benchmark::State& state) {
   Mesh mesh;
   if (!FinePairMesh(state, &mesh)) return;
@@ -256,18 +258,25 @@ void BM_FinePairSweep(benchmark::State& state) {
   options.use_symmetry = state.range(2) != 0;
   std::vector<double> omegas;
   for (int k = 0; k < 11; ++k) omegas.push_back(2 * M_PI / (5.0 + k));
-  double wall = 0.0, user = 0.0;
+  double wall = 0.0, user = 0.0, assembly = 0.0, solve = 0.0;
   for (auto _ : state) {
     const double user0 = UserSeconds();
     HydroDatabase db;
     const SweepSummary summary = SolveSweep(mesh, modes, env, omegas, {0.0}, options, nullptr, &db);
     user = UserSeconds() - user0;
     wall = summary.wall_time_s;
+    assembly = solve = 0.0;
+    for (const BemSummary& s : db.summaries) {
+      assembly += s.assembly_time_s;
+      solve += s.solve_time_s;
+    }
     benchmark::DoNotOptimize(db.added_mass.data());
   }
   state.counters["panels"] = mesh.PanelCount();
   state.counters["per_frequency_s"] = wall / omegas.size();
   state.counters["user_per_frequency_s"] = user / omegas.size();
+  state.counters["assembly_per_frequency_s"] = assembly / omegas.size();
+  state.counters["solve_per_frequency_s"] = solve / omegas.size();
 }
 
 BENCHMARK(BM_FinePairSweep)

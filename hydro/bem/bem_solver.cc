@@ -407,9 +407,12 @@ BemCache::~BemCache() = default;
 
 namespace {
 
-std::unique_ptr<GreenFunction> MakeGreen(const Environment& environment, double omega) {
+// `threads` build the finite-depth tables (the same tables for any count).
+std::unique_ptr<GreenFunction> MakeGreen(const Environment& environment, double omega,
+                                         int threads) {
   if (environment.IsDeep()) return std::make_unique<InfiniteDepthGreen>(omega, environment.g_m_s2);
-  return std::make_unique<FiniteDepthGreen>(omega, environment.depth_m, environment.g_m_s2);
+  return std::make_unique<FiniteDepthGreen>(omega, environment.depth_m, environment.g_m_s2,
+                                            threads);
 }
 
 }  // namespace
@@ -489,7 +492,8 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
   const int nh = static_cast<int>(headings.size());
   const double rho = environment.rho_kg_m3, g = environment.g_m_s2;
 
-  const std::unique_ptr<GreenFunction> green = MakeGreen(environment, omega);
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const std::unique_ptr<GreenFunction> green = MakeGreen(environment, omega, threads);
   InfluenceOptions io;
   io.rankine_near_factor = options.rankine_near_factor;
   io.wave_near_factor = options.wave_near_factor;
@@ -543,7 +547,6 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
   rhs.leftCols(nm) = normal_velocity.cast<Complex>();
   rhs.rightCols(nh) = -incident_normal;
 
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   const int saved_threads = Eigen::nbThreads();
   Eigen::MatrixXcd phi(n, nm + nh);  // potentials at the unknowns' centroids
   Clock::time_point t1;

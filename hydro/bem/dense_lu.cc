@@ -60,15 +60,33 @@ bool DenseLu::Compute(const Eigen::MatrixXcd& a, bool single_precision, int thre
   single_ = single_precision;
   pivots_.assign(n_, 0);
   rcond_ = 0.0;
-  // The 1-norm of A (largest column sum), for the condition estimate.
-  const double anorm = a.cwiseAbs().colwise().sum().maxCoeff();
+  // The 1-norm of A (largest column sum), for the condition estimate, and the copy LAPACK
+  // factorises in place: column by column on `threads` threads (serial, they were a few per cent
+  // of a frequency of the pair; each column is summed alone, so the norm is the same for any
+  // count).
+  if (single_) {
+    lu_double_.clear();
+    lu_float_.resize(static_cast<size_t>(n_) * n_);
+  } else {
+    lu_float_.clear();
+    lu_double_.resize(static_cast<size_t>(n_) * n_);
+  }
+  std::vector<double> column_sum(n_);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int j = 0; j < n_; ++j) {
+    column_sum[j] = a.col(j).cwiseAbs().sum();
+    const size_t offset = static_cast<size_t>(j) * n_;
+    if (single_) {
+      for (int i = 0; i < n_; ++i) lu_float_[offset + i] = std::complex<float>(a(i, j));
+    } else {
+      for (int i = 0; i < n_; ++i) lu_double_[offset + i] = a(i, j);
+    }
+  }
+  const double anorm = *std::max_element(column_sum.begin(), column_sum.end());
   const char one = '1';
   int info = 0;
   BlasThreads scope(threads);
   if (single_) {
-    lu_double_.clear();
-    lu_float_.resize(static_cast<size_t>(n_) * n_);
-    Eigen::Map<Eigen::MatrixXcf>(lu_float_.data(), n_, n_) = a.cast<std::complex<float>>();
     cgetrf_(&n_, &n_, lu_float_.data(), &n_, pivots_.data(), &info);
     if (info != 0) return false;
     const float anorm_f = static_cast<float>(anorm);
@@ -78,9 +96,6 @@ bool DenseLu::Compute(const Eigen::MatrixXcd& a, bool single_precision, int thre
     cgecon_(&one, &n_, lu_float_.data(), &n_, &anorm_f, &rc, work.data(), rwork.data(), &info, 1);
     rcond_ = rc;
   } else {
-    lu_float_.clear();
-    lu_double_.resize(static_cast<size_t>(n_) * n_);
-    Eigen::Map<Eigen::MatrixXcd>(lu_double_.data(), n_, n_) = a;
     zgetrf_(&n_, &n_, lu_double_.data(), &n_, pivots_.data(), &info);
     if (info != 0) return false;
     double rc = 0.0;

@@ -119,8 +119,9 @@ const GaussLegendre16& Gl16() {
 
 }  // namespace
 
-FiniteDepthGreen::FiniteDepthGreen(double omega, double depth, double g)
-    : omega_(omega), h_(depth), g_(g) {
+FiniteDepthGreen::FiniteDepthGreen(double omega, double depth, double g, int threads)
+    : omega_(omega), threads_(threads), h_(depth), g_(g) {
+  FLAPFARM_CHECK(threads >= 1);
   FLAPFARM_CHECK(omega > 0.0 && std::isfinite(omega));
   FLAPFARM_CHECK(depth > 0.0 && std::isfinite(depth));
   FLAPFARM_CHECK(g > 0.0 && std::isfinite(g));
@@ -265,8 +266,12 @@ void FiniteDepthGreen::FitPatch(Part part, Patch* patch, double* tail_a, double*
   std::vector<double> nodes(n);
   for (int i = 0; i < n; ++i) nodes[i] = std::cos(kPi * (i + 0.5) / n);
   std::vector<double> values(n * n);
-  std::vector<double> k0_column;
+  // Columns of constant a in parallel: the serial part of a BEM frequency in finite depth is
+  // mostly this construction (issue 13's 2-thread scaling); every sample is computed alone, so the
+  // table does not depend on the thread count.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_) if (threads_ > 1)
   for (int i = 0; i < n; ++i) {
+    std::vector<double> k0_column;
     const double a = 0.5 * (patch->a0 + patch->a1) + 0.5 * (patch->a1 - patch->a0) * nodes[i];
     if (part == Part::kE) {
       // E(R, w) = 1/2 sum_n 4 C_n cos(k_n w) K0(k_n R), along a column of constant R.

@@ -22,13 +22,14 @@ namespace flapfarm::hydro {
 //
 // Construction costs tens of milliseconds (it tabulates W for this frequency); each WavePart call
 // then costs a fraction of a microsecond to a few microseconds. The object is immutable after
-// construction, so one instance may be shared by threads.
+// construction, so one instance may be shared by threads. The tables' samples are computed by
+// `threads` OpenMP threads (the table is the same for any count: each sample is computed alone).
 class FiniteDepthGreen : public GreenFunction {
  public:
   // Precomputes the wave number, the evanescent roots and the near-field tables for angular
   // frequency omega [rad/s] in water of depth [m] under gravity g [m/s^2]. Preconditions (checked,
-  // abort on failure): omega > 0, 0 < depth < inf, g > 0.
-  FiniteDepthGreen(double omega, double depth, double g);
+  // abort on failure): omega > 0, 0 < depth < inf, g > 0, threads >= 1.
+  FiniteDepthGreen(double omega, double depth, double g, int threads = 1);
 
   double WaveNumber() const override { return k0_; }
   const std::vector<Image>& Images() const override { return images_; }
@@ -114,6 +115,7 @@ class FiniteDepthGreen : public GreenFunction {
               std::complex<double>* w_z, std::complex<double>* w_zeta) const;
 
   double omega_ = 0.0;      // [rad/s]
+  int threads_ = 1;         // OpenMP threads for the tables' samples (construction only)
   double h_ = 0.0;          // [m]
   double g_ = 0.0;          // [m/s^2]
   double K_ = 0.0;          // omega^2 / g [1/m]

@@ -191,6 +191,27 @@ TEST(FiniteDepthGreen, GradientMatchesFiniteDifferences) {
   }
 }
 
+// The tables' samples are computed on several threads (issue 13): the same object bit for bit
+// whatever the count, so a BEM result does not depend on the thread count.
+TEST(FiniteDepthGreen, TablesAreTheSameOnOneAndTwoThreads) {
+  for (double kh : {0.05, 1.0, 30.0}) {
+    const FiniteDepthGreen one(OmegaFor(kh, kDepth), kDepth, kG, 1);
+    const FiniteDepthGreen two(OmegaFor(kh, kDepth), kDepth, kG, 2);
+    ASSERT_EQ(one.TablePatchCount(), two.TablePatchCount()) << "K h = " << kh;
+    for (double rh : {0.0, 0.01, 0.3, 0.9, 2.5, 7.0}) {
+      for (double zh : {-0.999, -0.5, -0.02, 0.0}) {
+        const Eigen::Vector3d x(rh * kDepth, 0.0, zh * kDepth), xi(0.0, 0.0, -0.3 * kDepth);
+        std::complex<double> a, b;
+        Eigen::Vector3cd ga, gb;
+        one.WavePart(x, xi, &a, &ga);
+        two.WavePart(x, xi, &b, &gb);
+        EXPECT_EQ(a, b) << "K h = " << kh << ", R/h = " << rh << ", z/h = " << zh;
+        EXPECT_EQ(ga, gb) << "K h = " << kh << ", R/h = " << rh << ", z/h = " << zh;
+      }
+    }
+  }
+}
+
 TEST(FiniteDepthGreen, IsSymmetricInItsTwoPoints) {
   for (double kh : {0.05, 1.0, 30.0}) {
     const FiniteDepthGreen& green = Green(kh);
