@@ -578,8 +578,12 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
     }
     t1 = Clock::now();
     Eigen::setNbThreads(SolveThreads(threads, nq));
-    summary.reciprocal_condition = std::numeric_limits<double>::infinity();
-    phi.setZero();
+    // The four problems are independent: below kMinUnknownsForThreadedSolve each is solved on one
+    // thread, so they go side by side (the same arithmetic for any thread count).
+    const bool side_by_side = SolveThreads(threads, nq) == 1 && threads > 1;
+    std::array<Eigen::MatrixXcd, 4> pq;
+    std::array<double, 4> rcq{};
+#pragma omp parallel for schedule(static, 1) num_threads(std::min(threads, 4)) if (side_by_side)
     for (int k = 0; k < 4; ++k) {
       const double sy = (k & 1) ? -1.0 : 1.0, sx = (k & 2) ? -1.0 : 1.0;
       Eigen::MatrixXcd r(nq, nm + nh);
@@ -588,10 +592,15 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
         r.row(q) =
             0.25 * (rhs.row(f0) + sy * rhs.row(fy) + sx * rhs.row(fx) + (sy * sx) * rhs.row(fxy));
       }
-      double rc = 0.0;
-      const Eigen::MatrixXcd p = sq[k] * SolveDenseSystem(dq[k], r, options.mixed_precision_lu,
-                                                          SolveThreads(threads, nq), &rc);
-      summary.reciprocal_condition = std::min(summary.reciprocal_condition, rc);
+      pq[k] = sq[k] * SolveDenseSystem(dq[k], r, options.mixed_precision_lu,
+                                       side_by_side ? 1 : SolveThreads(threads, nq), &rcq[k]);
+    }
+    summary.reciprocal_condition = std::numeric_limits<double>::infinity();
+    phi.setZero();
+    for (int k = 0; k < 4; ++k) {
+      const double sy = (k & 1) ? -1.0 : 1.0, sx = (k & 2) ? -1.0 : 1.0;
+      const Eigen::MatrixXcd& p = pq[k];
+      summary.reciprocal_condition = std::min(summary.reciprocal_condition, rcq[k]);
       for (int q = 0; q < nq; ++q) {
         const int f0 = part[q], fy = mirror[f0], fx = x_mirror[f0], fxy = x_mirror[fy];
         phi.row(f0) += p.row(q);
@@ -634,11 +643,19 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
       ra.row(k) = 0.5 * (rhs.row(half[k]) - rhs.row(mirror[half[k]]));
     }
     Eigen::setNbThreads(SolveThreads(threads, nn));
+    // The even and odd problems side by side when each is solved on one thread (as the quarters).
+    const bool side_by_side = SolveThreads(threads, nn) == 1 && threads > 1;
+    const int solve_threads = side_by_side ? 1 : SolveThreads(threads, nn);
     double rcs = 0.0, rca = 0.0;
-    const Eigen::MatrixXcd ps =
-        ss * SolveDenseSystem(ds, rs, options.mixed_precision_lu, SolveThreads(threads, nn), &rcs);
-    const Eigen::MatrixXcd pa =
-        sa * SolveDenseSystem(da, ra, options.mixed_precision_lu, SolveThreads(threads, nn), &rca);
+    Eigen::MatrixXcd ps, pa;
+#pragma omp parallel for schedule(static, 1) num_threads(2) if (side_by_side)
+    for (int k = 0; k < 2; ++k) {
+      if (k == 0) {
+        ps = ss * SolveDenseSystem(ds, rs, options.mixed_precision_lu, solve_threads, &rcs);
+      } else {
+        pa = sa * SolveDenseSystem(da, ra, options.mixed_precision_lu, solve_threads, &rca);
+      }
+    }
     summary.reciprocal_condition = std::min(rcs, rca);
     Eigen::setNbThreads(saved_threads);
     for (int k = 0; k < nn; ++k) {

@@ -81,28 +81,18 @@ void Apply(const Blocks& blocks, bool use_s, const Eigen::MatrixXcd& x, int thre
   }
 }
 
-// y = blockdiag(D_bb)^-1 x; one solve per distinct diagonal block, with the columns of every
-// body that shares it side by side.
-void Precondition(const Blocks& blocks, const Eigen::MatrixXcd& x, Eigen::MatrixXcd* y) {
+// y = blockdiag(D_bb)^-1 x: one triangular solve per body with its block's factors (bodies that
+// share a block share its factors), the bodies in parallel. Each body's solve is the same
+// arithmetic for any thread count (OpenBLAS runs each call on its own thread inside the region).
+void Precondition(const Blocks& blocks, const Eigen::MatrixXcd& x, int threads,
+                  Eigen::MatrixXcd* y) {
   const int nb = static_cast<int>(blocks.members.size());
   y->resize(x.rows(), x.cols());
-  const int k = static_cast<int>(x.cols());
-  for (int o = 0; o < nb; ++o) {
-    if (blocks.original[o] != o) continue;
-    std::vector<int> users;
-    for (int b = 0; b < nb; ++b) {
-      if (blocks.original[b] == o) users.push_back(b);
-    }
-    const int m = static_cast<int>(blocks.members[o].size());
-    Eigen::MatrixXcd side(m, k * users.size());
-    for (size_t u = 0; u < users.size(); ++u) {
-      side.middleCols(u * k, k) = Gather(x, blocks.members[users[u]]);
-    }
-    const Eigen::MatrixXcd solved = blocks.lu[o].Solve(side);
-    for (size_t u = 0; u < users.size(); ++u) {
-      const std::vector<int>& rows = blocks.members[users[u]];
-      for (int a = 0; a < m; ++a) y->row(rows[a]) = solved.row(a).segment(u * k, k);
-    }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1 && nb > 1)
+  for (int b = 0; b < nb; ++b) {
+    const std::vector<int>& rows = blocks.members[b];
+    const Eigen::MatrixXcd solved = blocks.lu[blocks.original[b]].Solve(Gather(x, rows));
+    for (size_t a = 0; a < rows.size(); ++a) y->row(rows[a]) = solved.row(a);
   }
 }
 
@@ -283,7 +273,7 @@ BlockSolverSummary SolveBlockSystem(const std::vector<const Panel*>& panels,
     Apply(blocks, false, x, threads, y);
   };
   const LinearOperator precondition = [&](const Eigen::MatrixXcd& x, Eigen::MatrixXcd* y) {
-    Precondition(blocks, x, y);
+    Precondition(blocks, x, threads, y);
   };
   GmresOptions gmres;
   gmres.tolerance = options.gmres_tolerance;

@@ -1,5 +1,7 @@
 #include "hydro/bem/dense_lu.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -36,18 +38,26 @@ namespace flapfarm::hydro {
 namespace {
 
 // Sets OpenBLAS's (and, in its OpenMP build, the calling thread's OpenMP) thread count for one
-// scope and restores the previous one.
+// scope and restores the previous one. Inside an OpenMP parallel region (independent problems
+// solved side by side) it leaves the count alone: OpenBLAS's count is one global, which threads
+// setting and restoring at once would leave wrong, and its OpenMP build runs a call made inside a
+// parallel region on the calling thread anyway.
 class BlasThreads {
  public:
-  explicit BlasThreads(int threads) : saved_(openblas_get_num_threads()) {
+  explicit BlasThreads(int threads) : active_(omp_in_parallel() == 0) {
+    if (!active_) return;
+    saved_ = openblas_get_num_threads();
     openblas_set_num_threads(std::max(1, threads));
   }
-  ~BlasThreads() { openblas_set_num_threads(saved_); }
+  ~BlasThreads() {
+    if (active_) openblas_set_num_threads(saved_);
+  }
   BlasThreads(const BlasThreads&) = delete;
   BlasThreads& operator=(const BlasThreads&) = delete;
 
  private:
-  int saved_;
+  bool active_ = false;
+  int saved_ = 1;
 };
 
 }  // namespace

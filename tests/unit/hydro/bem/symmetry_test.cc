@@ -153,5 +153,37 @@ TEST(BemSymmetry, AnAsymmetricMeshIsSolvedWhole) {
   EXPECT_FALSE(s.used_symmetry);
 }
 
+// Issue 13: the quarter and half problems are solved side by side on two threads; the results
+// are the same bit for bit as on one thread (each problem's arithmetic does not change), so a
+// cached block does not depend on the thread count (hydro/database's cache ignores it).
+TEST(BemSymmetry, QuarterAndHalfProblemsGiveTheSameBitsOnOneAndTwoThreads) {
+  FlapGeometry fg;
+  fg.panel_size_m = 2.0;
+  const Mesh mesh = MeshOf(MakeFlapPair(fg, 10.0));
+  const std::vector<Mode> modes = {HingePitchMode(mesh, 0, -5.0, -fg.hinge_depth_m),
+                                   HingePitchMode(mesh, 1, 5.0, -fg.hinge_depth_m)};
+  for (const double depth : {20.0, std::numeric_limits<double>::infinity()}) {
+    for (const bool x_planes : {true, false}) {
+      Environment env;
+      env.depth_m = depth;
+      BemOptions one, two;
+      one.threads = 1;
+      two.threads = 2;
+      one.use_x_symmetry = two.use_x_symmetry = x_planes;
+      FrequencyResult r1, r2;
+      const BemSummary s1 = SolveFrequency(mesh, modes, env, 1.1, {0.0, 0.5}, one, &r1);
+      const BemSummary s2 = SolveFrequency(mesh, modes, env, 1.1, {0.0, 0.5}, two, &r2);
+      ASSERT_EQ(s1.termination, Termination::kSuccess) << s1.BriefReport();
+      ASSERT_EQ(s2.termination, Termination::kSuccess) << s2.BriefReport();
+      EXPECT_TRUE(s2.used_symmetry);
+      EXPECT_EQ(s2.used_x_symmetry, x_planes);
+      EXPECT_EQ(r1.added_mass, r2.added_mass) << "depth " << depth << ", x planes " << x_planes;
+      EXPECT_EQ(r1.damping, r2.damping) << "depth " << depth << ", x planes " << x_planes;
+      EXPECT_EQ(r1.excitation, r2.excitation) << "depth " << depth << ", x planes " << x_planes;
+      EXPECT_EQ(s1.reciprocal_condition, s2.reciprocal_condition);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace flapfarm::hydro
