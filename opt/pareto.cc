@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <string>
+#include <utility>
 
+#include "base/byte_stream.h"
 #include "base/check.h"
 #include "base/error.h"
+#include "opt/nlopt_driver.h"
 
 namespace flapfarm::opt {
 namespace {
@@ -70,30 +75,117 @@ void Finish(const std::vector<ParetoPoint>& all, const ParetoOptions& o,
             });
 }
 
+// A block's result: its solves (points and their constraint violations) as bytes, bit for bit.
+struct SolvedPoints {
+  int solves = 0;
+  std::vector<ParetoPoint> points;
+  std::vector<double> violations;
+};
+
+std::vector<double> ToVector(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+Eigen::VectorXd FromVector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<long>(v.size()));
+}
+
+std::string Encode(const SolvedPoints& r) {
+  ByteWriter w;
+  w.Put(static_cast<int32_t>(r.solves));
+  w.Put(static_cast<int32_t>(r.points.size()));
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const ParetoPoint& p = r.points[i];
+    w.PutDoubles(ToVector(p.x));
+    w.PutDoubles(ToVector(p.objectives));
+    w.PutDoubles(ToVector(p.epsilon));
+    w.PutString(EncodeSolverSummary(p.solver));
+    w.Put(r.violations[i]);
+  }
+  return w.Take();
+}
+
+SolvedPoints Decode(const std::string& bytes) {
+  ByteReader in(bytes);
+  SolvedPoints r;
+  int32_t solves = 0, count = 0;
+  bool ok = in.Get(&solves) && in.Get(&count) && count >= 0;
+  for (int32_t i = 0; ok && i < count; ++i) {
+    std::vector<double> x, objectives, epsilon;
+    std::string solver;
+    double violation = 0.0;
+    ok = in.GetDoubles(&x) && in.GetDoubles(&objectives) && in.GetDoubles(&epsilon) &&
+         in.GetString(&solver) && in.Get(&violation);
+    if (!ok) break;
+    ParetoPoint p;
+    p.x = FromVector(x);
+    p.objectives = FromVector(objectives);
+    p.epsilon = FromVector(epsilon);
+    p.solver = DecodeSolverSummary(solver);
+    r.points.push_back(std::move(p));
+    r.violations.push_back(violation);
+  }
+  FLAPFARM_CHECK_MSG(ok && in.AtEnd(), "a block of front solves does not decode");
+  r.solves = solves;
+  return r;
+}
+
+// Runs `count` blocks of `compute` on options.runner and decodes them in index order. With no
+// runner (or one process) each block runs on the calling thread, so `compute` may report its
+// own progress (`inline_progress`); across processes progress is counted per finished block.
+std::vector<SolvedPoints> RunBlocks(const ParetoOptions& options, long count,
+                                    const std::function<SolvedPoints(long)>& compute,
+                                    const std::function<void(long)>& block_done) {
+  BlockRunner& runner = RunnerOrSerial(options.runner);
+  const std::vector<std::string> bytes = runner.Run(
+      count, [&](long i) { return Encode(compute(i)); },
+      [&](long, long, long index, const std::string&) {
+        if (block_done) block_done(index);
+      });
+  std::vector<SolvedPoints> out;
+  for (const std::string& b : bytes) out.push_back(Decode(b));
+  return out;
+}
+
+bool RunsHere(const ParetoOptions& options) {
+  return options.runner == nullptr || options.runner->size() == 1;
+}
+
 // Each objective of `which` minimised alone, then (lexicographic) the others minimised with it
 // held within a small tolerance of its minimum, so an anchor is never a weakly dominated point.
+// One block per anchor (each starts from x0).
 std::vector<ParetoPoint> Anchors(const MultiObjectiveProblem& problem,
                                  const std::vector<int>& which, const Eigen::VectorXd& x0,
                                  const ParetoOptions& options, int* solves) {
   const int p = problem.ObjectiveCount();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(p), inf = Eigen::VectorXd::Constant(p, kInf);
-  std::vector<ParetoPoint> anchors;
-  for (int k : which) {
+  const auto anchor = [&](long index) {
+    const int k = which[index];
+    SolvedPoints r;
     Scalarisation s{zero, Eigen::VectorXd::Ones(p), inf};
     s.weights(k) = 1.0;
     double viol = 0.0;
     ParetoPoint first = Solve(problem, s, x0, options, Eigen::VectorXd(), &viol);
-    ++*solves;
+    ++r.solves;
     if (!first.solver.success) {
-      anchors.push_back(first);
-      continue;
+      r.points.push_back(first);
+      r.violations.push_back(viol);
+      return r;
     }
     Scalarisation t{zero, Eigen::VectorXd::Ones(p), inf};
     for (int other : which) t.weights(other) = other == k ? 0.0 : 1.0;
     t.upper_limits(k) = first.objectives(k) + 1e-7 * std::max(1.0, std::abs(first.objectives(k)));
     ParetoPoint second = Solve(problem, t, first.x, options, Eigen::VectorXd(), &viol);
-    ++*solves;
-    anchors.push_back(second.solver.success ? second : first);
+    ++r.solves;
+    r.points.push_back(second.solver.success ? second : first);
+    r.violations.push_back(viol);
+    return r;
+  };
+  std::vector<ParetoPoint> anchors;
+  for (const SolvedPoints& r :
+       RunBlocks(options, static_cast<long>(which.size()), anchor, nullptr)) {
+    *solves += r.solves;
+    anchors.push_back(r.points.front());
   }
   return anchors;
 }
@@ -108,12 +200,22 @@ const OptionTable<ParetoOptions>& ParetoOptionTable() {
                       &O::feasibility_tolerance, 0.0, 1.0),
       IntOption<O>("max_iterations", "-", "Ipopt iterations per front solve", &O::max_iterations, 1,
                    100000),
+      IntOption<O>("chains", "-",
+                   "warm-started chains the front's points (a surface's rows) are split into, "
+                   "each one block of an MPI job; 1: one chain",
+                   &O::chains, 1, 1000),
   };
   return table;
 }
 
 bool ParetoOptions::IsValid(std::string* error) const {
-  return CheckOptionBounds(ParetoOptionTable(), *this, "pareto", error) && ipopt.IsValid(error);
+  if (!CheckOptionBounds(ParetoOptionTable(), *this, "pareto", error)) return false;
+  if (chains > points) {
+    *error = "pareto.chains: expected at most pareto.points (" + std::to_string(points) +
+             ") chains, got " + std::to_string(chains);
+    return false;
+  }
+  return ipopt.IsValid(error);
 }
 
 std::vector<int> NondominatedIndices(const std::vector<Eigen::VectorXd>& pts) {
@@ -278,41 +380,71 @@ ParetoFront EpsilonConstraintFront(const MultiObjectiveProblem& problem, int pri
   }
   const int n = options.points;
   const long planned = front.solves + (bounded.size() == 1 ? n : n * n);
-  Eigen::VectorXd warm = anchors[0].x;
-  auto run = [&](const Eigen::VectorXd& eps) {
-    Scalarisation s;
-    s.weights = zero;
-    s.weights(primary) = 1.0;
-    s.scales = scales;
-    s.upper_limits = inf;
-    for (size_t bi = 0; bi < bounded.size(); ++bi) s.upper_limits(bounded[bi]) = eps(bi);
-    double viol = 0.0;
-    ParetoPoint pt = Solve(problem, s, warm, options, eps, &viol);
-    ++front.solves;
-    if (pt.solver.success) warm = pt.x;
-    all.push_back(pt);
-    violations.push_back(viol);
-    if (options.progress) options.progress({front.solves, planned, "front solve"});
-  };
-  if (bounded.size() == 1) {
-    const auto [e0, e1] = range(0);
-    for (int i = 0; i < n; ++i) {
-      Eigen::VectorXd eps(1);
-      eps(0) = e0 + (e1 - e0) * i / (n - 1.0);
-      run(eps);
-    }
-  } else {
+  // The eps of point (i, j) (j unused on a curve).
+  const auto epsilon_at = [&](int i, int j) {
+    Eigen::VectorXd eps(bounded.size());
     const auto [a0, a1] = range(0);
-    const auto [b0, b1] = range(1);
-    for (int i = 0; i < n; ++i) {
-      for (int jj = 0; jj < n; ++jj) {
-        const int j = i % 2 == 0 ? jj : n - 1 - jj;  // snake order keeps warm starts near
-        Eigen::VectorXd eps(2);
-        eps(0) = a0 + (a1 - a0) * i / (n - 1.0);
-        eps(1) = b0 + (b1 - b0) * j / (n - 1.0);
-        run(eps);
+    eps(0) = a0 + (a1 - a0) * i / (n - 1.0);
+    if (bounded.size() == 2) {
+      const auto [b0, b1] = range(1);
+      eps(1) = b0 + (b1 - b0) * j / (n - 1.0);
+    }
+    return eps;
+  };
+  // Chain c covers indices [first(c), first(c + 1)) of the curve's points or the surface's rows.
+  const int chains = options.chains;
+  const auto first = [&](int c) { return static_cast<int>((static_cast<long>(n) * c) / chains); };
+  const bool inline_progress = RunsHere(options);
+  int solves_done = front.solves;
+  const auto chain = [&](long c) {
+    SolvedPoints r;
+    std::vector<std::pair<int, int>> order;  // (i, j) in solve order
+    const int begin = first(static_cast<int>(c)), end = first(static_cast<int>(c) + 1);
+    // A curve's chain in the upper half starts from the bounded objective's anchor and walks
+    // back towards the middle; every other chain starts from the primary's anchor.
+    const bool from_bounded_anchor = bounded.size() == 1 && chains > 1 && begin + end - 1 > n - 1;
+    Eigen::VectorXd warm = from_bounded_anchor ? anchors[1].x : anchors[0].x;
+    if (bounded.size() == 1) {
+      for (int k = begin; k < end; ++k)
+        order.emplace_back(from_bounded_anchor ? end - 1 - (k - begin) : k, 0);
+    } else {
+      for (int i = begin; i < end; ++i) {
+        for (int jj = 0; jj < n; ++jj) {
+          order.emplace_back(i,
+                             i % 2 == 0 ? jj : n - 1 - jj);  // snake order keeps warm starts near
+        }
       }
     }
+    for (const auto& [i, j] : order) {
+      const Eigen::VectorXd eps = epsilon_at(i, j);
+      Scalarisation s;
+      s.weights = zero;
+      s.weights(primary) = 1.0;
+      s.scales = scales;
+      s.upper_limits = inf;
+      for (size_t bi = 0; bi < bounded.size(); ++bi) s.upper_limits(bounded[bi]) = eps(bi);
+      double viol = 0.0;
+      ParetoPoint pt = Solve(problem, s, warm, options, eps, &viol);
+      ++r.solves;
+      if (pt.solver.success) warm = pt.x;
+      r.points.push_back(std::move(pt));
+      r.violations.push_back(viol);
+      if (inline_progress && options.progress) {
+        options.progress({++solves_done, planned, "front solve"});
+      }
+    }
+    return r;
+  };
+  const std::vector<SolvedPoints> solved = RunBlocks(options, chains, chain, [&](long index) {
+    if (inline_progress || !options.progress) return;
+    const int rows = first(static_cast<int>(index) + 1) - first(static_cast<int>(index));
+    solves_done += bounded.size() == 1 ? rows : rows * n;
+    options.progress({solves_done, planned, "front chain"});
+  });
+  for (const SolvedPoints& r : solved) {
+    front.solves += r.solves;
+    all.insert(all.end(), r.points.begin(), r.points.end());
+    violations.insert(violations.end(), r.violations.begin(), r.violations.end());
   }
   Finish(all, options, violations, &front);
   return front;

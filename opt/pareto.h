@@ -5,7 +5,12 @@
 //   EpsilonConstraintFront: minimise one objective with the others bounded, f_c <= eps, eps
 //     stepped evenly between the anchors (each objective minimised alone); 1 bounded objective
 //     gives a curve, 2 a surface on an eps grid (snake order). Each solve is warm-started from the
-//     previous one along the front.
+//     previous one along its chain: the front's points are split into `chains` fixed, contiguous
+//     chains (1: one chain over the whole front), each started from the nearest anchor.
+// Distribution (issue 17): the anchors and then the chains are the blocks of options.runner
+// (base/block_runner.h). A block's result depends only on its index and on the anchors, so the
+// front is bit for bit the same on any number of processes; the number of chains is part of the
+// study (it changes the warm starts), the number of processes is not.
 //   WeightedSumFront: minimise w f_a / s_a + (1 - w) f_b / s_b, w in [0, 1], for comparison (it
 //     misses the non-convex parts of a front).
 // Failed and dominated points are filtered out of `points` and kept in `rejected`.
@@ -16,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "base/block_runner.h"
 #include "base/options.h"
 #include "base/progress.h"
 #include "opt/ipopt_driver.h"
@@ -29,7 +35,13 @@ struct ParetoOptions {
   // Ipopt iterations per front solve (replaces ipopt.max_iterations there): a solve that has not
   // converged by then is rejected anyway.
   int max_iterations = 500;
+  // Independent warm-started chains the front's points are split into (a surface: its rows), the
+  // unit of work of an MPI job; at most the points of the front (rows of a surface).
+  int chains = 1;
   IpoptOptions ipopt;
+  // Who runs the anchors and the chains, each one block; null: one after another on this
+  // process. Not in the option table (set by the caller, e.g. the study's process runner).
+  BlockRunner* runner = nullptr;
   // Called after every solve of a front (anchors included) with solves done of those planned;
   // not in the option table (set by the caller, e.g. a study's progress printer).
   ProgressCallback progress;

@@ -655,9 +655,11 @@ Report OptimiseReport(const StudyConfig& config, const ProgressCallback& progres
         "optimum's heading and PTO" +
         std::string(per_sea_state ? " (one setting for every sea state)" : "") + ".");
   }
-  // Progress of the optimiser's fronts, after the BEM's: one unit per front solve.
+  // Progress of the optimiser's fronts, after the BEM's: one unit per front solve. The anchors and
+  // the chains of pareto.chains are blocks of the job's runner (issue 17).
   auto front_progress = [&](const std::string& stage) {
     opt::ParetoOptions o = config.pareto;
+    o.runner = ProcessBlockRunner();
     o.progress = [&progress, stage](const Progress& p) {
       if (progress) progress({p.done, p.total, stage});
     };

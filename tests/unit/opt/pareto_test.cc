@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "base/error.h"
@@ -101,6 +103,81 @@ TEST(Pareto, BothMethodsTraceAConvexFront) {
   }
   EXPECT_GE(interior_ws, 2);  // w = 1/6, 2/6 (f1 = w^2 / (4 (1 - w)^2))
   EXPECT_GE(eps.points.size(), 6u);
+}
+
+// A runner that runs the blocks last first, as ranks finishing out of order would (two
+// processes as far as the front can tell, so it counts progress per block).
+class ReverseRunner final : public BlockRunner {
+ public:
+  std::vector<std::string> Run(long count, const BlockFunction& compute,
+                               const BlockDoneCallback& done) override {
+    std::vector<std::string> out(count);
+    for (long i = count - 1; i >= 0; --i) {
+      out[i] = compute(i);
+      ++blocks;
+      if (done) done(blocks, count, i, out[i]);
+    }
+    return out;
+  }
+  int rank() const override { return 0; }
+  int size() const override { return 2; }
+  long blocks = 0;
+};
+
+// Issue 17: the front's anchors and chains are blocks. Split into chains the front has the same
+// eps steps and every point on the analytic front; run out of order (as on several processes) it
+// is the same bit for bit as run in order.
+TEST(Pareto, AFrontSplitIntoChainsIsTheSameFrontOnAnyRunner) {
+  const PowerFront problem(2.0);
+  ParetoOptions one_chain;
+  one_chain.points = 9;
+  ParetoOptions chains = one_chain;
+  chains.chains = 3;
+  const Eigen::Vector2d x0(0.5, 0.5);
+  const ParetoFront a = EpsilonConstraintFront(problem, 0, {1}, x0, one_chain);
+  const ParetoFront b = EpsilonConstraintFront(problem, 0, {1}, x0, chains);
+  ReverseRunner runner;
+  ParetoOptions distributed = chains;
+  distributed.runner = &runner;
+  long last_done = 0;
+  distributed.progress = [&](const Progress& p) {
+    EXPECT_GE(p.done, last_done);
+    EXPECT_LE(p.done, p.total);
+    last_done = p.done;
+  };
+  const ParetoFront c = EpsilonConstraintFront(problem, 0, {1}, x0, distributed);
+  EXPECT_EQ(runner.blocks, 2 + 3);  // two anchors, three chains
+  EXPECT_EQ(last_done, c.solves);
+  EXPECT_EQ(a.solves, b.solves);
+  ASSERT_EQ(b.points.size(), c.points.size());
+  ASSERT_EQ(b.rejected.size(), c.rejected.size());
+  for (size_t i = 0; i < b.points.size(); ++i) {
+    EXPECT_EQ(b.points[i].x, c.points[i].x);
+    EXPECT_EQ(b.points[i].objectives, c.points[i].objectives);
+    EXPECT_EQ(b.points[i].epsilon, c.points[i].epsilon);
+    EXPECT_EQ(b.points[i].solver.iterations, c.points[i].solver.iterations);
+  }
+  ASSERT_GE(b.points.size(), 7u);
+  for (const ParetoPoint& pt : b.points) {
+    EXPECT_NEAR(pt.objectives(1), 1.0 - pt.objectives(0) * pt.objectives(0), 1e-4);
+  }
+  // The same steps of eps as one chain (the points may differ only within the solver tolerance).
+  std::vector<double> eps_a, eps_b;
+  // (The anchors among the points have no eps.)
+  for (const ParetoPoint& pt : a.points) {
+    if (pt.epsilon.size() == 1) eps_a.push_back(pt.epsilon(0));
+  }
+  for (const ParetoPoint& pt : b.points) {
+    if (pt.epsilon.size() == 1) eps_b.push_back(pt.epsilon(0));
+  }
+  std::sort(eps_a.begin(), eps_a.end());
+  std::sort(eps_b.begin(), eps_b.end());
+  EXPECT_EQ(eps_a, eps_b);
+  ParetoOptions too_many = one_chain;
+  too_many.chains = 10;
+  std::string error;
+  EXPECT_FALSE(too_many.IsValid(&error));
+  EXPECT_NE(error.find("pareto.chains"), std::string::npos) << error;
 }
 
 TEST(Pareto, DominatedPointsAreFiltered) {
