@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "studies/study_config.h"
 #include "studies/study_runner.h"
+#include "tests/testing/scratch_dir.h"
 
 namespace flapfarm::studies {
 namespace {
@@ -21,8 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path FreshFolder(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("flapfarm_output_test_" + std::to_string(::getpid())) / name;
+  const fs::path dir = flapfarm::testing::ScratchDir("flapfarm_output_test_") / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

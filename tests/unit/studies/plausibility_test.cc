@@ -12,6 +12,7 @@
 #include "hydro/waves/dispersion.h"
 #include "hydro/waves/energy_flux.h"
 #include "hydro/waves/environment.h"
+#include "tests/testing/scratch_dir.h"
 
 namespace flapfarm::studies {
 namespace {
@@ -76,8 +77,7 @@ TEST(Plausibility, WarningsAppearInReportHtmlAndSummaryJson) {
   r.title = "t";
   r.headlines.push_back({"optimum_mooring_utilisation", 652.0, "-", "worst line"});
   AddPlausibilityWarnings(PlausibilityContext{}, &r);
-  const fs::path dir =
-      fs::temp_directory_path() / ("flapfarm_plausibility_" + std::to_string(::getpid()));
+  const fs::path dir = flapfarm::testing::ScratchDir("flapfarm_plausibility_") / "report";
   fs::remove_all(dir);
   fs::create_directories(dir);
   WriteReport(r, "", dir.string());

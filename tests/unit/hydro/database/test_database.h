@@ -11,6 +11,7 @@
 #include <string>
 
 #include "hydro/database/layout_database.h"
+#include "tests/testing/scratch_dir.h"
 
 namespace flapfarm::hydro::testing_db {
 
@@ -76,10 +77,7 @@ inline LayoutDatabase RandomLayoutDatabase(int geometries, int modes = 2, int om
 }
 
 inline std::string TempPath(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("flapfarm_db_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  return (flapfarm::testing::ScratchDir("flapfarm_db_test_") / name).string();
 }
 
 }  // namespace flapfarm::hydro::testing_db

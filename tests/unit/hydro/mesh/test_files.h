@@ -10,14 +10,13 @@
 #include <fstream>
 #include <string>
 
+#include "tests/testing/scratch_dir.h"
+
 namespace flapfarm::hydro::testing {
 
 // Writes `text` to a fresh file named `name` in the test's scratch folder and returns its path.
 inline std::string WriteScratchFile(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("flapfarm_mesh_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
+  const std::string path = (flapfarm::testing::ScratchDir("flapfarm_mesh_test_") / name).string();
   std::ofstream out(path, std::ios::binary);
   out << text;
   return path;

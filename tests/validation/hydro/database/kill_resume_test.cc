@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "hydro/database/database_io.h"
+#include "tests/testing/scratch_dir.h"
 #include "tests/validation/hydro/database/resume_sweep.h"
 
 namespace flapfarm::hydro {
@@ -19,8 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string Dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("flapfarm_resume_" + std::to_string(getpid())) / name;
+  const fs::path d = flapfarm::testing::ScratchDir("flapfarm_resume_") / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d.string();

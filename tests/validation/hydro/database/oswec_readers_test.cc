@@ -12,6 +12,7 @@
 
 #include "hydro/database/database_io.h"
 #include "hydro/database/mode_transform.h"
+#include "tests/testing/scratch_dir.h"
 
 namespace flapfarm::hydro {
 namespace {
@@ -190,10 +191,7 @@ TEST_F(OswecReaders, ExcitationInterpolationErrorsOfBothMethodsOnCapytaineData) 
 }
 
 TEST_F(OswecReaders, CapytaineFileRoundTripsThroughEveryWrittenFormat) {
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / ("flapfarm_oswec_" + std::to_string(getpid())))
-          .string();
-  std::filesystem::create_directories(dir);
+  const std::string dir = flapfarm::testing::ScratchDir("flapfarm_oswec_").string();
   WriteDatabase(capytaine_six_, dir + "/own.nc", DatabaseFormat::kFlapfarm);
   WriteDatabase(capytaine_six_, dir + "/capy.nc", DatabaseFormat::kCapytaine);
   WriteDatabase(capytaine_six_, dir + "/bemio.h5", DatabaseFormat::kBemio);
