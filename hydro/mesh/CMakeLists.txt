@@ -1,4 +1,5 @@
 target_sources(flapfarm_hydro PRIVATE
+  array_layout.cc
   body_import.cc
   mesh.cc
   floating_platform.cc
