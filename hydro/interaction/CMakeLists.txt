@@ -1,0 +1,1 @@
+target_sources(flapfarm_hydro PRIVATE partial_waves.cc)
