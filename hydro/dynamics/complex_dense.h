@@ -205,6 +205,63 @@ bool SolveComplexLinear(DenseMatrix<Complex<T>>* a, std::vector<Complex<T>>* b) 
   return true;
 }
 
+// As SolveComplexLinear, for every column of *b with one factorisation: on return *b holds X
+// with A X = B (b is n x r) and *a the LU factors. Returns false as SolveComplexLinear does.
+// Used by the array interaction model (hydro/interaction/interaction_solver.h), whose system
+// has one right-hand side per heading and per radiating mode.
+template <typename T>
+bool SolveComplexLinearColumns(DenseMatrix<Complex<T>>* a, DenseMatrix<Complex<T>>* b) {
+  FLAPFARM_CHECK(a != nullptr && b != nullptr);
+  const int n = a->rows;
+  const int r = b->cols;
+  FLAPFARM_CHECK(a->cols == n && b->rows == n);
+  DenseMatrix<Complex<T>>& m = *a;
+  DenseMatrix<Complex<T>>& x = *b;
+  double largest = 0.0;
+  for (const Complex<T>& z : m.data) {
+    if (!IsFinite(z)) return false;
+    largest = std::max(largest, ValueAbs(z));
+  }
+  for (const Complex<T>& z : x.data) {
+    if (!IsFinite(z)) return false;
+  }
+  if (n == 0) return true;
+  const double tiny = n * std::numeric_limits<double>::epsilon() * largest;
+  for (int k = 0; k < n; ++k) {
+    int pivot = k;
+    double best = ValueAbs(m(k, k));
+    for (int i = k + 1; i < n; ++i) {
+      const double v = ValueAbs(m(i, k));
+      if (v > best) {
+        best = v;
+        pivot = i;
+      }
+    }
+    if (!(best > tiny)) return false;
+    if (pivot != k) {
+      for (int j = 0; j < n; ++j) std::swap(m(k, j), m(pivot, j));
+      for (int j = 0; j < r; ++j) std::swap(x(k, j), x(pivot, j));
+    }
+    for (int i = k + 1; i < n; ++i) {
+      if (ValueAbs(m(i, k)) == 0.0 && !ScalarTraits<T>::kHasDerivatives) continue;
+      const Complex<T> f = Div(m(i, k), m(k, k));
+      for (int j = k + 1; j < n; ++j) m(i, j) -= f * m(k, j);
+      for (int j = 0; j < r; ++j) x(i, j) -= f * x(k, j);
+    }
+  }
+  for (int k = n - 1; k >= 0; --k) {
+    for (int c = 0; c < r; ++c) {
+      Complex<T> s = x(k, c);
+      for (int j = k + 1; j < n; ++j) s -= m(k, j) * x(j, c);
+      x(k, c) = Div(s, m(k, k));
+    }
+  }
+  for (const Complex<T>& z : x.data) {
+    if (!IsFinite(z)) return false;
+  }
+  return true;
+}
+
 }  // namespace flapfarm::hydro
 
 #endif  // FLAPFARM_HYDRO_DYNAMICS_COMPLEX_DENSE_H_

@@ -1,1 +1,2 @@
-target_sources(flapfarm_hydro PRIVATE partial_waves.cc)
+target_sources(flapfarm_hydro PRIVATE
+                   body_characteristics.cc interaction_solver.cc linton_evans.cc partial_waves.cc)

@@ -1,0 +1,295 @@
+#ifndef FLAPFARM_HYDRO_INTERACTION_INTERACTION_SOLVER_H_
+#define FLAPFARM_HYDRO_INTERACTION_INTERACTION_SOLVER_H_
+
+// The interaction theory of Kagemoto & Yue (1986, J. Fluid Mech. 166, "Interactions among
+// multiple three-dimensional bodies in water waves: an exact algebraic method"): an array of
+// bodies, each known only by its isolated characteristics (body_characteristics.h), solved
+// exactly up to the truncation of the partial-wave expansions. Body j scatters
+//   A_j = B_j (a_j^ambient + sum_{i != j} T_ji A_i)
+// where B_j is its DTM turned into the global frame, a_j^ambient the incident plane wave's
+// regular coefficients about X_j (Jacobi-Anger: e^{-i k r cos(t - beta)} = sum_n (-i)^n J_n(kr)
+// e^{i n (t - beta)}), and T_ji the Graf translation (graf.h) of body i's outgoing waves into
+// regular waves about X_j. One dense linear system in the A_j holds every heading (diffraction)
+// and every body's modes (radiation, where the body has radiation characteristics: then its
+// own radiated waves R_k replace the ambient wave). Forces are F_j times the total incident
+// coefficients of body j in its own frame; radiation adds the isolated body's own
+// -(i omega A + B).
+//
+// The expansions hold outside each body's circumscribing circle, and Graf's theorem for r_j <
+// |X_j - X_i|: layouts whose circles overlap (|X_i - X_j| <= r_i + r_j) are refused with an
+// InputError, never solved wrong.
+//
+// Templated on the real scalar T of the positions and orientations (double, or ceres::Jet for
+// exact derivatives; include opt/jet_traits.h for Jets). The characteristics are plain doubles.
+// Thread safety: pure functions; no shared state.
+
+#include <cmath>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "base/check.h"
+#include "base/error.h"
+#include "hydro/dynamics/complex_dense.h"
+#include "hydro/interaction/body_characteristics.h"
+#include "hydro/interaction/graf.h"
+#include "hydro/interaction/partial_waves.h"
+#include "hydro/waves/environment.h"
+
+namespace flapfarm::hydro {
+
+// One body of a layout: which characteristics, where, and which way its x axis points.
+template <typename T>
+struct ArrayBody {
+  int type = 0;            // index into the characteristics
+  T x = T(0.0);            // [m] centre of its circumscribing circle
+  T y = T(0.0);            // [m]
+  T orientation = T(0.0);  // [rad] body x axis from global +x, counter-clockwise
+};
+
+template <typename T>
+struct ArraySolution {
+  // Per body: F_b x H excitation per unit wave amplitude, rows the body's force_names (in its
+  // own frame), columns the headings [N/m, N m/m].
+  std::vector<DenseMatrix<Complex<T>>> excitation;
+  // Per body: D x H outgoing coefficients about its centre in the global frame [m^2/s per m].
+  std::vector<DenseMatrix<Complex<T>>> scattered;
+  // Radiation over the degrees of freedom of the bodies that have radiation characteristics,
+  // body after body (dof_offset[b]; -1 for a fixed body): the force on dof p per unit velocity
+  // of dof q is -(i omega A_pq + B_pq); added_mass = -Im / omega, damping = -Re.
+  std::vector<int> dof_offset;
+  DenseMatrix<Complex<T>> radiation_force;
+};
+
+// Checks a layout against its characteristics: every type in range, one partial-wave basis for
+// all (same omega, depth, truncation), and no two circumscribing circles overlapping. Throws
+// InputError naming the bodies, their distance and radii.
+void CheckArrayLayout(const std::vector<BodyCharacteristics>& types,
+                      const std::vector<int>& body_types, const std::vector<double>& x,
+                      const std::vector<double>& y);
+
+namespace interaction_internal {
+
+template <typename T>
+Complex<T> Promote(const std::complex<double>& z) {
+  return Complex<T>(T(z.real()), T(z.imag()));
+}
+
+// y += a x for a dense a and vector x.
+template <typename T>
+void MultiplyAdd(const DenseMatrix<Complex<T>>& a, const std::vector<Complex<T>>& x,
+                 std::vector<Complex<T>>* y) {
+  for (int r = 0; r < a.rows; ++r) {
+    Complex<T> s;
+    for (int c = 0; c < a.cols; ++c) s += a(r, c) * x[c];
+    (*y)[r] += s;
+  }
+}
+
+}  // namespace interaction_internal
+
+// Solves the layout `bodies` (types index `types`) for the plane-wave headings [rad] and, for
+// the bodies with radiation characteristics, every mode. Throws InputError (CheckArrayLayout)
+// for a bad layout. Returns false (solution unspecified) when the interaction system is
+// singular or not finite.
+template <typename T>
+bool SolveArray(const std::vector<BodyCharacteristics>& types,
+                const std::vector<ArrayBody<T>>& bodies, const std::vector<double>& headings,
+                ArraySolution<T>* solution) {
+  using interaction_internal::MultiplyAdd;
+  using interaction_internal::Promote;
+  using std::cos;
+  using std::sin;
+  FLAPFARM_CHECK(solution != nullptr);
+  {
+    std::vector<int> body_types;
+    std::vector<double> x, y;
+    for (const ArrayBody<T>& b : bodies) {
+      body_types.push_back(b.type);
+      x.push_back(ValueOf(b.x));
+      y.push_back(ValueOf(b.y));
+    }
+    CheckArrayLayout(types, body_types, x, y);
+  }
+  const int count = static_cast<int>(bodies.size());
+  const PartialWaveBasis& basis = types.front().basis;
+  const int size = basis.Size();
+  const int n_max = basis.max_order;
+  const double k0 = basis.wave_numbers[0];
+  const int heading_count = static_cast<int>(headings.size());
+
+  // e^{i n psi_j} for n = -N..N, and each body's DTM in the global frame:
+  // B_global(p, n) = e^{-i p psi} B(p, n) e^{i n psi}.
+  std::vector<std::vector<Complex<T>>> turn(count);
+  std::vector<DenseMatrix<Complex<T>>> dtm(count);
+  for (int j = 0; j < count; ++j) {
+    const Complex<T> unit(cos(bodies[j].orientation), sin(bodies[j].orientation));
+    std::vector<Complex<T>>& e = turn[j];
+    e.assign(2 * n_max + 1, Complex<T>(T(1.0)));
+    for (int n = 1; n <= n_max; ++n) {
+      e[n_max + n] = e[n_max + n - 1] * unit;
+      e[n_max - n] = e[n_max - n + 1] * Conj(unit);
+    }
+    const Eigen::MatrixXcd& b = types[bodies[j].type].diffraction_transfer;
+    dtm[j].Resize(size, size);
+    for (int r = 0; r < size; ++r) {
+      const Complex<T> left = Conj(e[r % basis.OrderCount()]);
+      for (int c = 0; c < size; ++c) {
+        if (b(r, c) == 0.0) continue;
+        dtm[j](r, c) = left * Promote<T>(b(r, c)) * e[c % basis.OrderCount()];
+      }
+    }
+  }
+  // Translations T_ji (receiving j, source i), kept for the forces.
+  std::vector<DenseMatrix<Complex<T>>> translation(static_cast<size_t>(count) * count);
+  for (int j = 0; j < count; ++j) {
+    for (int i = 0; i < count; ++i) {
+      if (i == j) continue;
+      TranslationMatrix(basis, PartialWaveKind::kOutgoing, bodies[j].x - bodies[i].x,
+                        bodies[j].y - bodies[i].y, &translation[j * count + i]);
+    }
+  }
+  // The system: A_j - B_j sum_{i != j} T_ji A_i = rhs_j, solved for the scaled unknowns
+  // s_j A_j with s_j(m, n) = |S_mn(k_m r_j)|, the size of each outgoing wave on the body's
+  // circle (as Linton & Evans's A Z_n): the raw coefficients span ~(k a)^(2N) and the
+  // translations ~(k L)^(-2N), which would leave the elimination badly scaled.
+  const int unknowns = count * size;
+  std::vector<double> scale(unknowns);
+  for (int j = 0; j < count; ++j) {
+    const double radius = types[bodies[j].type].radius_m;
+    for (int m = 0; m < basis.ModeCount(); ++m) {
+      for (int n = -n_max; n <= n_max; ++n) {
+        const Complex<double> v =
+            RadialFunction(PartialWaveKind::kOutgoing, m, n, basis.wave_numbers[m] * radius);
+        scale[j * size + basis.Index(m, n)] = std::hypot(v.re, v.im);
+      }
+    }
+  }
+  DenseMatrix<Complex<T>> system(unknowns, unknowns);
+  for (int j = 0; j < count; ++j) {
+    for (int r = 0; r < size; ++r) system(j * size + r, j * size + r) = Complex<T>(T(1.0));
+    for (int i = 0; i < count; ++i) {
+      if (i == j) continue;
+      const DenseMatrix<Complex<T>>& t = translation[j * count + i];
+      for (int r = 0; r < size; ++r) {
+        for (int s = 0; s < size; ++s) {
+          if (ValueAbs(dtm[j](r, s)) == 0.0 && !ScalarTraits<T>::kHasDerivatives) continue;
+          for (int c = 0; c < size; ++c) {
+            system(j * size + r, i * size + c) -=
+                (scale[j * size + r] / scale[i * size + c]) * (dtm[j](r, s) * t(s, c));
+          }
+        }
+      }
+    }
+  }
+  // Degrees of freedom: the force rows of bodies with radiation characteristics.
+  solution->dof_offset.assign(count, -1);
+  int dofs = 0;
+  for (int j = 0; j < count; ++j) {
+    const BodyCharacteristics& c = types[bodies[j].type];
+    if (c.radiation.size() == 0) continue;
+    solution->dof_offset[j] = dofs;
+    dofs += static_cast<int>(c.radiation.cols());
+  }
+  // Right-hand sides: headings, then dofs. Ambient regular coefficients about X_j (unit wave
+  // amplitude): (i g / omega) e^{-i k (X_j cos beta + Y_j sin beta)} (-i)^n e^{-i n beta}.
+  std::vector<std::vector<std::vector<Complex<T>>>> ambient(
+      heading_count, std::vector<std::vector<Complex<T>>>(count));
+  DenseMatrix<Complex<T>> rhs(unknowns, heading_count + dofs);
+  for (int h = 0; h < heading_count; ++h) {
+    const double beta = headings[h];
+    for (int j = 0; j < count; ++j) {
+      std::vector<Complex<T>>& a = ambient[h][j];
+      a.assign(size, Complex<T>());
+      const T phase = -k0 * (bodies[j].x * std::cos(beta) + bodies[j].y * std::sin(beta));
+      const Complex<T> common =
+          Complex<T>(T(0.0), T(basis.g / basis.omega)) * Complex<T>(cos(phase), sin(phase));
+      for (int n = -n_max; n <= n_max; ++n) {
+        const std::complex<double> f = std::pow(std::complex<double>(0.0, -1.0), n) *
+                                       std::exp(std::complex<double>(0.0, -n * beta));
+        a[basis.Index(0, n)] = common * Promote<T>(f);
+      }
+      for (int r = 0; r < size; ++r) {
+        Complex<T> s;
+        for (int c = 0; c < size; ++c) s += dtm[j](r, c) * a[c];
+        rhs(j * size + r, h) = s;
+      }
+    }
+  }
+  for (int j = 0; j < count; ++j) {
+    if (solution->dof_offset[j] < 0) continue;
+    const Eigen::MatrixXcd& rad = types[bodies[j].type].radiation;
+    for (int q = 0; q < rad.cols(); ++q) {
+      for (int r = 0; r < size; ++r) {
+        rhs(j * size + r, heading_count + solution->dof_offset[j] + q) =
+            Conj(turn[j][r % basis.OrderCount()]) * Promote<T>(rad(r, q));
+      }
+    }
+  }
+  for (int r = 0; r < unknowns; ++r) {
+    for (int c = 0; c < rhs.cols; ++c) rhs(r, c) = scale[r] * rhs(r, c);
+  }
+  if (!SolveComplexLinearColumns(&system, &rhs)) return false;
+  for (int r = 0; r < unknowns; ++r) {
+    for (int c = 0; c < rhs.cols; ++c) rhs(r, c) = (1.0 / scale[r]) * rhs(r, c);
+  }
+
+  // Incident coefficients at body j from the others' outgoing waves, for right-hand side col,
+  // turned into body j's frame and multiplied by its force transfer matrix.
+  auto forces_from_others = [&](int j, int col, const std::vector<Complex<T>>* extra) {
+    std::vector<Complex<T>> incident(size, Complex<T>());
+    if (extra != nullptr) incident = *extra;
+    for (int i = 0; i < count; ++i) {
+      if (i == j) continue;
+      std::vector<Complex<T>> outgoing(size);
+      for (int r = 0; r < size; ++r) outgoing[r] = rhs(i * size + r, col);
+      MultiplyAdd(translation[j * count + i], outgoing, &incident);
+    }
+    const Eigen::MatrixXcd& f = types[bodies[j].type].force_transfer;
+    std::vector<Complex<T>> force(f.rows(), Complex<T>());
+    for (int p = 0; p < f.rows(); ++p) {
+      for (int c = 0; c < size; ++c) {
+        if (f(p, c) == 0.0) continue;
+        force[p] += Promote<T>(f(p, c)) * turn[j][c % basis.OrderCount()] * incident[c];
+      }
+    }
+    return force;
+  };
+  solution->excitation.assign(count, DenseMatrix<Complex<T>>());
+  solution->scattered.assign(count, DenseMatrix<Complex<T>>());
+  for (int j = 0; j < count; ++j) {
+    const int rows = static_cast<int>(types[bodies[j].type].force_transfer.rows());
+    solution->excitation[j].Resize(rows, heading_count);
+    solution->scattered[j].Resize(size, heading_count);
+    for (int h = 0; h < heading_count; ++h) {
+      const std::vector<Complex<T>> force = forces_from_others(j, h, &ambient[h][j]);
+      for (int p = 0; p < rows; ++p) solution->excitation[j](p, h) = force[p];
+      for (int r = 0; r < size; ++r) solution->scattered[j](r, h) = rhs(j * size + r, h);
+    }
+  }
+  solution->radiation_force.Resize(dofs, dofs);
+  for (int k = 0; k < count; ++k) {
+    if (solution->dof_offset[k] < 0) continue;
+    const BodyCharacteristics& ck = types[bodies[k].type];
+    for (int q = 0; q < ck.radiation.cols(); ++q) {
+      const int col = solution->dof_offset[k] + q;
+      for (int j = 0; j < count; ++j) {
+        if (solution->dof_offset[j] < 0) continue;
+        const std::vector<Complex<T>> force = forces_from_others(j, heading_count + col, nullptr);
+        for (int p = 0; p < static_cast<int>(force.size()); ++p) {
+          solution->radiation_force(solution->dof_offset[j] + p, col) = force[p];
+        }
+      }
+      for (int p = 0; p < ck.radiation.cols(); ++p) {
+        const double omega = basis.omega;
+        solution->radiation_force(solution->dof_offset[k] + p, col) +=
+            Complex<T>(T(-ck.damping(p, q)), T(-omega * ck.added_mass(p, q)));
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace flapfarm::hydro
+
+#endif  // FLAPFARM_HYDRO_INTERACTION_INTERACTION_SOLVER_H_
