@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -421,10 +422,19 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
   return SolveFrequency(mesh, modes, environment, omega, headings, options, nullptr, result);
 }
 
-BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
-                          const Environment& environment, double omega,
-                          const std::vector<double>& headings, const BemOptions& options,
-                          BemCache* cache, FrequencyResult* result) {
+namespace {
+
+// The incident field of diffraction problem h at a point: potential and velocity.
+using IncidentFieldAt = std::function<void(int h, const Eigen::Vector3d& x, Complex* potential,
+                                           Eigen::Vector3cd* velocity)>;
+
+// SolveFrequency's body, for nh incident fields given by `incident` (plane waves of `headings`,
+// or the fields of SolveFrequencyForIncidentFields); out.headings = headings.
+BemSummary SolveFrequencyImpl(const Mesh& mesh, const std::vector<Mode>& modes,
+                              const Environment& environment, double omega,
+                              const std::vector<double>& headings, int nh,
+                              const IncidentFieldAt& incident, const BemOptions& options,
+                              BemCache* cache, FrequencyResult* result) {
   const Clock::time_point t0 = Clock::now();
   BemSummary summary;
   std::string why;
@@ -463,7 +473,7 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
   const int n = static_cast<int>(panels.size());
   const int nw = unknowns.wetted;
   if (nw == 0) throw InputError("", 0, "mesh", "expected at least one wetted panel, got none");
-  CheckBemMemory(n, static_cast<int>(modes.size()), static_cast<int>(headings.size()),
+  CheckBemMemory(n, static_cast<int>(modes.size()), nh,
                  "the BEM problem of " + std::to_string(n) + " panels");
   for (const Mode& m : modes) {
     if (m.body < 0 || m.body >= static_cast<int>(mesh.bodies.size())) {
@@ -486,8 +496,7 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
   }
   summary.panel_count = nw;
   const int nm = static_cast<int>(modes.size());
-  const int nh = static_cast<int>(headings.size());
-  const double rho = environment.rho_kg_m3, g = environment.g_m_s2;
+  const double rho = environment.rho_kg_m3;
 
   const std::unique_ptr<GreenFunction> green = MakeGreen(environment, omega);
   InfluenceOptions io;
@@ -531,12 +540,11 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
   Eigen::MatrixXcd incident_potential = Eigen::MatrixXcd::Zero(n, nh);
   Eigen::MatrixXcd incident_normal = Eigen::MatrixXcd::Zero(n, nh);
   for (int h = 0; h < nh; ++h) {
-    const IncidentWave wave(omega, headings[h], environment.depth_m, g);
     for (int i = 0; i < nw; ++i) {
-      incident_potential(i, h) = wave.Potential(panels[i]->centroid);
+      Eigen::Vector3cd velocity;
+      incident(h, panels[i]->centroid, &incident_potential(i, h), &velocity);
       // Eigen's dot conjugates its first argument, here the real normal.
-      incident_normal(i, h) =
-          panels[i]->normal.cast<Complex>().dot(wave.Velocity(panels[i]->centroid));
+      incident_normal(i, h) = panels[i]->normal.cast<Complex>().dot(velocity);
     }
   }
   Eigen::MatrixXcd rhs(n, nm + nh);
@@ -744,6 +752,44 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
   summary.message = summary.SolverReport();
   summary.wall_time_s = Seconds(t0, Clock::now());
   return summary;
+}
+
+}  // namespace
+
+BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
+                          const Environment& environment, double omega,
+                          const std::vector<double>& headings, const BemOptions& options,
+                          BemCache* cache, FrequencyResult* result) {
+  // Built at the first call, after SolveFrequencyImpl has checked omega and the environment.
+  std::vector<IncidentWave> waves;
+  const IncidentFieldAt plane_waves = [&](int h, const Eigen::Vector3d& x, Complex* potential,
+                                          Eigen::Vector3cd* velocity) {
+    if (waves.empty()) {
+      for (double beta : headings) {
+        waves.emplace_back(omega, beta, environment.depth_m, environment.g_m_s2);
+      }
+    }
+    *potential = waves[h].Potential(x);
+    *velocity = waves[h].Velocity(x);
+  };
+  return SolveFrequencyImpl(mesh, modes, environment, omega, headings,
+                            static_cast<int>(headings.size()), plane_waves, options, cache, result);
+}
+
+BemSummary SolveFrequencyForIncidentFields(const Mesh& mesh, const std::vector<Mode>& modes,
+                                           const Environment& environment, double omega,
+                                           const std::vector<IncidentField>& fields,
+                                           const BemOptions& options, BemCache* cache,
+                                           FrequencyResult* result) {
+  for (const IncidentField& f : fields) {
+    if (!f) throw InputError("", 0, "incident_fields", "an incident field is empty");
+  }
+  const IncidentFieldAt given = [&fields](int h, const Eigen::Vector3d& x, Complex* potential,
+                                          Eigen::Vector3cd* velocity) {
+    fields[h](x, potential, velocity);
+  };
+  return SolveFrequencyImpl(mesh, modes, environment, omega, {}, static_cast<int>(fields.size()),
+                            given, options, cache, result);
 }
 
 double EstimateBemMemoryBytes(long unknowns, int modes, int headings) {

@@ -23,6 +23,8 @@
 //   if (summary.termination != Termination::kSuccess) ... summary.message ...
 
 #include <Eigen/Core>
+#include <complex>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -177,6 +179,23 @@ BemSummary SolveFrequency(const Mesh& mesh, const std::vector<Mode>& modes,
                           const Environment& environment, double omega,
                           const std::vector<double>& headings, const BemOptions& options,
                           BemCache* cache, FrequencyResult* result);
+
+// An incident field other than a plane wave: its potential [m^2/s] and velocity [m/s] at a
+// point of the fluid, exp(+i omega t). It must satisfy the free-surface and sea-bed conditions
+// at the frequency of the solve (e.g. a cylindrical partial wave, hydro/interaction).
+using IncidentField = std::function<void(const Eigen::Vector3d& x, std::complex<double>* potential,
+                                         Eigen::Vector3cd* velocity)>;
+
+// SolveFrequency with the diffraction problems of `fields` instead of plane waves (the hook of
+// the array interaction model, hydro/interaction/bem_characteristics.h): result->headings is
+// empty, and the excitation, Froude-Krylov, diffraction and Haskind columns and the diffraction
+// columns of wetted_potential follow `fields`. Same errors as SolveFrequency; an empty field
+// throws InputError.
+BemSummary SolveFrequencyForIncidentFields(const Mesh& mesh, const std::vector<Mode>& modes,
+                                           const Environment& environment, double omega,
+                                           const std::vector<IncidentField>& fields,
+                                           const BemOptions& options, BemCache* cache,
+                                           FrequencyResult* result);
 
 // An upper estimate of the memory [bytes] SolveFrequency needs for `unknowns` panels (wetted
 // and lid) with `modes` modes and `headings` headings: the complex influence matrices S and D
