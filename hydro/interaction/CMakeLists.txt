@@ -1,2 +1,3 @@
 target_sources(flapfarm_hydro PRIVATE
-                   body_characteristics.cc interaction_solver.cc linton_evans.cc partial_waves.cc)
+  bem_characteristics.cc body_characteristics.cc interaction_solver.cc linton_evans.cc
+  partial_waves.cc)

@@ -53,6 +53,29 @@ double PartialWaveBasis::DepthProfile(int mode, double z) const {
   return std::cos(k * (z + depth)) / std::cos(k * depth);
 }
 
+double PartialWaveBasis::DepthProfileDerivative(int mode, double z) const {
+  FLAPFARM_CHECK(mode >= 0 && mode <= evanescent_modes);
+  const double k = wave_numbers[mode];
+  if (mode == 0) {
+    return k * (std::exp(k * z) - std::exp(-k * (z + 2.0 * depth))) /
+           (1.0 + std::exp(-2.0 * k * depth));
+  }
+  return -k * std::sin(k * (z + depth)) / std::cos(k * depth);
+}
+
+double PartialWaveBasis::DepthNorm(int mode) const {
+  FLAPFARM_CHECK(mode >= 0 && mode <= evanescent_modes);
+  const double k = wave_numbers[mode];
+  const double kh = k * depth;
+  if (mode == 0) {
+    // (2kh + sinh 2kh) / (4k cosh^2 kh) = (2kh sech^2 kh + 2 tanh kh) / (4k), overflow-free.
+    const double sech = 2.0 * std::exp(-kh) / (1.0 + std::exp(-2.0 * kh));
+    return (2.0 * kh * sech * sech + 2.0 * std::tanh(kh)) / (4.0 * k);
+  }
+  const double c = std::cos(kh);
+  return (2.0 * kh + std::sin(2.0 * kh)) / (4.0 * k * c * c);
+}
+
 double PartialWaveBasis::DepthIntegral(int mode) const {
   FLAPFARM_CHECK(mode >= 0 && mode <= evanescent_modes);
   const double k = wave_numbers[mode];
@@ -106,6 +129,28 @@ Complex<double> RadialFunctionDerivative(PartialWaveKind kind, int mode, int ord
   if (mode == 0) return 0.5 * (below - above);
   if (kind == PartialWaveKind::kRegular) return 0.5 * (below + above);
   return -0.5 * (below + above);
+}
+
+void PartialWave3d(const PartialWaveBasis& basis, PartialWaveKind kind, int mode, int order,
+                   const Eigen::Vector3d& p, std::complex<double>* value,
+                   Eigen::Vector3cd* gradient) {
+  FLAPFARM_CHECK(value != nullptr && gradient != nullptr);
+  const double r = std::hypot(p.x(), p.y());
+  FLAPFARM_CHECK_MSG(r > 1e-9 * basis.depth, "a partial wave is evaluated on its axis");
+  const double k = basis.wave_numbers[mode];
+  const double c = p.x() / r, s = p.y() / r;
+  const Complex<double> f = RadialFunction(kind, mode, order, k * r);
+  const Complex<double> df = RadialFunctionDerivative(kind, mode, order, k * r);
+  const std::complex<double> radial(f.re, f.im), radial_prime(df.re, df.im);
+  const std::complex<double> angular =
+      std::exp(std::complex<double>(0.0, order * std::atan2(s, c)));
+  const double z = basis.DepthProfile(mode, p.z()), dz = basis.DepthProfileDerivative(mode, p.z());
+  *value = z * radial * angular;
+  const std::complex<double> d_r = z * k * radial_prime * angular;
+  const std::complex<double> d_t = z * radial * angular * std::complex<double>(0.0, order / r);
+  (*gradient)(0) = c * d_r - s * d_t;
+  (*gradient)(1) = s * d_r + c * d_t;
+  (*gradient)(2) = dz * radial * angular;
 }
 
 }  // namespace flapfarm::hydro

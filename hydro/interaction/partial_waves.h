@@ -22,6 +22,8 @@
 //
 // Thread safety: plain values and pure functions; no shared state.
 
+#include <Eigen/Core>
+#include <complex>
 #include <vector>
 
 #include "hydro/dynamics/complex_dense.h"
@@ -47,8 +49,13 @@ struct PartialWaveBasis {
   int Index(int mode, int order) const;
   // Z_m(z), z in [-h, 0].
   double DepthProfile(int mode, double z) const;
+  // dZ_m / dz [1/m].
+  double DepthProfileDerivative(int mode, double z) const;
   // int_{-h}^0 Z_m(z) dz [m]: tanh(k_0 h) / k_0, or tan(k_m h) / k_m.
   double DepthIntegral(int mode) const;
+  // N_m = int_{-h}^0 Z_m(z)^2 dz [m]: (2 k h + sinh 2kh) / (4 k cosh^2 kh), or
+  // (2 k_m h + sin 2 k_m h) / (4 k_m cos^2 k_m h). The Z_m are orthogonal on [-h, 0].
+  double DepthNorm(int mode) const;
 };
 
 // The basis at omega [rad/s] in environment's finite depth. Throws InputError for deep water
@@ -109,6 +116,13 @@ Complex<T> PartialWaveAt(const PartialWaveBasis& basis, PartialWaveKind kind, in
   const T r = sqrt(x * x + y * y);
   return RadialFunctionAt(basis, kind, mode, order, r) * AngularFactor(order, x, y);
 }
+
+// The 3-D partial wave Z_m(z) C_mn(k_m r) e^{i n theta} of `kind` centred at the origin, at the
+// point p [m] of the fluid, and its gradient [1/m times the potential], in double (for the BEM's
+// incident fields and Green-identity integrals). Precondition: p off the z axis.
+void PartialWave3d(const PartialWaveBasis& basis, PartialWaveKind kind, int mode, int order,
+                   const Eigen::Vector3d& p, std::complex<double>* value,
+                   Eigen::Vector3cd* gradient);
 
 }  // namespace flapfarm::hydro
 

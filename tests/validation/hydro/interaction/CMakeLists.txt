@@ -1,0 +1,3 @@
+flapfarm_add_test(NAME validation_hydro_interaction LABEL validation TIMEOUT 900
+  SOURCES bem_characteristics_test.cc
+  LIBS flapfarm::hydro)

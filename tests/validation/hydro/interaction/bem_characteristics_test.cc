@@ -1,0 +1,147 @@
+// The interaction model's characteristics derived from flapfarm's BEM (McNatt et al. 2015;
+// Fabregas Flavia et al. 2016), against the analytic ones of a bottom-mounted cylinder
+// (MacCamy & Fuchs 1954 and its evanescent analogue, body_characteristics.h) and, through the
+// interaction model, against Linton & Evans's (1990) exact cylinder-array solution.
+
+#include "hydro/interaction/bem_characteristics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "hydro/interaction/body_characteristics.h"
+#include "hydro/interaction/interaction_solver.h"
+#include "hydro/interaction/linton_evans.h"
+#include "hydro/mesh/mesh_generators.h"
+#include "hydro/waves/dispersion.h"
+
+namespace flapfarm::hydro {
+namespace {
+
+using Cd = std::complex<double>;
+
+constexpr double kRadius = 1.0;  // [m]
+constexpr double kDepth = 4.0;   // [m]
+constexpr double kPanel = 0.15;  // [m] as finite_depth_test.cc's MacCamy-Fuchs check: 1296 panels
+
+Cd ToStd(const Complex<double>& z) { return {z.re, z.im}; }
+
+struct CylinderCase {
+  Environment env;
+  PartialWaveBasis basis;
+  BodyCharacteristics analytic, bem;
+  BemSummary summary;
+};
+
+CylinderCase SolveCylinder(double ka, int max_order, int evanescent_modes) {
+  CylinderCase c;
+  c.env.depth_m = kDepth;
+  const double omega = AngularFrequencyFromWaveNumber(ka / kRadius, kDepth, c.env.g_m_s2);
+  c.basis = MakePartialWaveBasis(omega, c.env, max_order, evanescent_modes);
+  c.analytic = BottomMountedCylinderCharacteristics(c.basis, kRadius, c.env);
+  BottomMountedCylinderGeometry geometry;
+  geometry.radius_m = kRadius;
+  geometry.water_depth_m = kDepth;
+  geometry.panel_size_m = kPanel;
+  Mesh mesh;
+  mesh.bodies.push_back(MakeBottomMountedCylinder(geometry));
+  // Surge and sway as degrees of freedom, so the BEM's excitation gives the force transfer.
+  const std::vector<Mode> rigid = RigidBodyModes(mesh, 0, Eigen::Vector3d::Zero());
+  c.bem = BodyCharacteristicsFromBem(mesh, {rigid[0], rigid[1]}, c.env, c.basis, kRadius * 1.0001,
+                                     BemOptions{}, nullptr, &c.summary);
+  return c;
+}
+
+// At 0.15 m panels the BEM's MacCamy-Fuchs force is within 2 % (finite_depth_test.cc), and the
+// DTM, a far-field quantity of the same potentials, carries the same discretisation error; it
+// shrinks with the panels (measured 2026-12-24 at ka = 1, propagating block: 1.5 % at 0.25 m,
+// 0.48 % at 0.15 m, 0.48 % at 0.125 m; coupling between depth modes, zero for the exact cylinder,
+// 2.4 %, 0.69 %, 0.69 % of the block; forces 0.82 % worst at 0.15 m). 1.5 %: twice the worst.
+constexpr double kMaxRelErrorDtm = 0.015;
+constexpr double kMaxRelErrorForceTransfer = 0.015;
+
+TEST(BemCharacteristics, CylinderDtmMatchesTheAnalyticOne) {
+  for (double ka : {0.5, 1.0}) {
+    const CylinderCase c = SolveCylinder(ka, 4, 2);
+    ASSERT_EQ(c.summary.termination, Termination::kSuccess) << c.summary.BriefReport();
+    const Eigen::MatrixXcd& a = c.analytic.diffraction_transfer;
+    const Eigen::MatrixXcd& b = c.bem.diffraction_transfer;
+    ASSERT_EQ(a.rows(), b.rows());
+    // Each depth mode's block on its own scale (the evanescent entries are ~1e-2 of the
+    // propagating ones).
+    std::printf("ka = %.1f, %d panels + %d lid, %.2f s: per mode, max |B_bem - B| / max |B|\n", ka,
+                c.summary.panel_count, c.summary.lid_panel_count, c.summary.wall_time_s);
+    for (int m = 0; m < c.basis.ModeCount(); ++m) {
+      const int o = c.basis.Index(m, -c.basis.max_order), w = c.basis.OrderCount();
+      const double scale = a.block(o, o, w, w).cwiseAbs().maxCoeff();
+      const double e = (b.block(o, o, w, w) - a.block(o, o, w, w)).cwiseAbs().maxCoeff() / scale;
+      // Between depth modes the analytic DTM is zero (the cylinder spans the depth).
+      double leak = 0.0;
+      for (int m2 = 0; m2 < c.basis.ModeCount(); ++m2) {
+        if (m2 == m) continue;
+        const int o2 = c.basis.Index(m2, -c.basis.max_order);
+        leak = std::max(leak, b.block(o2, o, w, w).cwiseAbs().maxCoeff() / scale);
+      }
+      std::printf("  mode %d: |B|max %.3e, error %.2e, coupling to other modes %.2e\n", m, scale, e,
+                  leak);
+      EXPECT_LT(e, kMaxRelErrorDtm) << "ka " << ka << " mode " << m;
+      EXPECT_LT(leak, kMaxRelErrorDtm) << "ka " << ka << " mode " << m;
+    }
+    const Eigen::MatrixXcd& fa = c.analytic.force_transfer;
+    const Eigen::MatrixXcd& fb = c.bem.force_transfer;
+    ASSERT_EQ(fb.rows(), 2);
+    for (int m = 0; m < c.basis.ModeCount(); ++m) {
+      const int o = c.basis.Index(m, -c.basis.max_order), w = c.basis.OrderCount();
+      const double scale = fa.middleCols(o, w).cwiseAbs().maxCoeff();
+      const double e = (fb.middleCols(o, w) - fa.middleCols(o, w)).cwiseAbs().maxCoeff() / scale;
+      std::printf("  force transfer mode %d: error %.2e of %.3e\n", m, e, scale);
+      EXPECT_LT(e, kMaxRelErrorForceTransfer) << "ka " << ka << " mode " << m;
+    }
+  }
+}
+
+// The interaction model on the BEM cylinder's characteristics against Linton & Evans with the
+// same truncation: the difference is the BEM's discretisation error of one cylinder (measured
+// 0.70 % of the largest force at 0.15 m panels, 0.87 % at 0.25 m).
+constexpr double kMaxRelErrorArrayFromBem = 0.015;
+
+TEST(BemCharacteristics, CylinderArraysFromTheBemDtmMatchLintonEvans) {
+  const double ka = 1.0;
+  const CylinderCase c = SolveCylinder(ka, 6, 0);
+  ASSERT_EQ(c.summary.termination, Termination::kSuccess) << c.summary.BriefReport();
+  // The BEM body's circle is 1.0001 a; the interaction model needs only disjoint circles.
+  const std::vector<BodyCharacteristics> types = {c.bem};
+  const double k = c.basis.wave_numbers[0];
+  double worst = 0.0;
+  for (const std::vector<Eigen::Vector2d>& centres :
+       {std::vector<Eigen::Vector2d>{{-2, 0}, {2, 0}},
+        std::vector<Eigen::Vector2d>{{2, 2}, {-2, 2}, {-2, -2}, {2, -2}}}) {
+    std::vector<ArrayBody<double>> bodies;
+    for (const Eigen::Vector2d& p : centres) bodies.push_back({0, p.x(), p.y(), 0.0});
+    const std::vector<double> headings = {0.0, M_PI / 4, M_PI / 2};
+    ArraySolution<double> s;
+    ASSERT_TRUE(SolveArray(types, bodies, headings, &s));
+    for (int h = 0; h < 3; ++h) {
+      const std::vector<CylinderForce> le = LintonEvansForces(
+          k, kDepth, kRadius, centres, headings[h], 6, c.env.rho_kg_m3, c.env.g_m_s2);
+      double scale = 0.0;
+      for (const CylinderForce& f : le) scale = std::max({scale, std::abs(f.x), std::abs(f.y)});
+      for (size_t b = 0; b < centres.size(); ++b) {
+        const double e = std::max(std::abs(ToStd(s.excitation[b](0, h)) - le[b].x),
+                                  std::abs(ToStd(s.excitation[b](1, h)) - le[b].y)) /
+                         scale;
+        worst = std::max(worst, e);
+        EXPECT_LT(e, kMaxRelErrorArrayFromBem)
+            << centres.size() << " cylinders, heading " << h << ", body " << b;
+      }
+    }
+  }
+  std::printf(
+      "cylinder arrays (spacing 4a, ka = 1) from the BEM DTM against Linton & Evans: "
+      "worst %.2e of the largest force\n",
+      worst);
+}
+
+}  // namespace
+}  // namespace flapfarm::hydro
