@@ -52,4 +52,33 @@ BodyCharacteristics BottomMountedCylinderCharacteristics(const PartialWaveBasis&
   return c;
 }
 
+BodyCharacteristics TruncateCharacteristics(const BodyCharacteristics& c, int max_order,
+                                            int evanescent_modes) {
+  const PartialWaveBasis& big = c.basis;
+  FLAPFARM_CHECK(max_order >= 0 && max_order <= big.max_order);
+  FLAPFARM_CHECK(evanescent_modes >= 0 && evanescent_modes <= big.evanescent_modes);
+  BodyCharacteristics out = c;
+  PartialWaveBasis& small = out.basis;
+  small.max_order = max_order;
+  small.evanescent_modes = evanescent_modes;
+  small.wave_numbers.resize(evanescent_modes + 1);
+  std::vector<int> keep;  // indices into the big basis, in the small basis's order
+  for (int m = 0; m < small.ModeCount(); ++m) {
+    for (int n = -max_order; n <= max_order; ++n) keep.push_back(big.Index(m, n));
+  }
+  const int size = static_cast<int>(keep.size());
+  out.diffraction_transfer.resize(size, size);
+  for (int r = 0; r < size; ++r) {
+    for (int k = 0; k < size; ++k)
+      out.diffraction_transfer(r, k) = c.diffraction_transfer(keep[r], keep[k]);
+  }
+  out.force_transfer.resize(c.force_transfer.rows(), size);
+  for (int k = 0; k < size; ++k) out.force_transfer.col(k) = c.force_transfer.col(keep[k]);
+  if (c.radiation.size() > 0) {
+    out.radiation.resize(size, c.radiation.cols());
+    for (int r = 0; r < size; ++r) out.radiation.row(r) = c.radiation.row(keep[r]);
+  }
+  return out;
+}
+
 }  // namespace flapfarm::hydro

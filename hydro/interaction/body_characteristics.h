@@ -49,6 +49,12 @@ BodyCharacteristics BottomMountedCylinderCharacteristics(const PartialWaveBasis&
                                                          double radius_m,
                                                          const Environment& environment);
 
+// The characteristics in the smaller basis (max_order, evanescent_modes) <= c's: the sub-blocks
+// of its matrices (each entry is a projection on one pair of partial waves, independent of the
+// truncation), so one BEM solve gives every smaller truncation. Precondition: not larger.
+BodyCharacteristics TruncateCharacteristics(const BodyCharacteristics& c, int max_order,
+                                            int evanescent_modes);
+
 }  // namespace flapfarm::hydro
 
 #endif  // FLAPFARM_HYDRO_INTERACTION_BODY_CHARACTERISTICS_H_

@@ -1,0 +1,161 @@
+// Issue 14's acceptance check of the interaction model on flaps: three coarse flaps (the 302-panel
+// box flap of peers_single_flap, copied to tests/data) at non-symmetric positions in 70 m of
+// water, solved by the interaction model from one isolated flap's BEM characteristics and by
+// flapfarm's full three-body BEM on the same panels. Hinge added inertia, damping and excitation
+// must agree within 1 % (issue 14), coupling terms relative to the diagonal; the truncation's
+// effect is printed as a table.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <string>
+
+#include "hydro/bem/bem_solver.h"
+#include "hydro/interaction/bem_characteristics.h"
+#include "hydro/interaction/body_characteristics.h"
+#include "hydro/interaction/interaction_solver.h"
+#include "hydro/mesh/mesh_io.h"
+#include "hydro/mesh/mesh_transform.h"
+
+namespace flapfarm::hydro {
+namespace {
+
+using Cd = std::complex<double>;
+
+// Issue 14's acceptance: A, B and X within 1 %. Measured 2026-12-24 at N = 8, M = 10, worst over
+// omega = 0.5, 0.8, 1.1 rad/s: A 0.19 %, B 0.35 %, X 0.61 % (at 1.1 rad/s). The remainder does not
+// fall with N or M but with the panels: the same case on the 1208-panel fine flap gives A 0.067 %,
+// B 0.062 %, X 0.25 % at 1.1 rad/s (the centroid quadrature of the characteristics' projections
+// and of the full BEM's own integrals).
+constexpr double kMaxRelError = 0.01;
+constexpr double kHingeDepth = 8.9;  // [m] the reference flap's hinge (DESIGN.md)
+// The largest truncation solved; smaller ones are its sub-blocks (TruncateCharacteristics).
+constexpr int kMaxOrder = 10;
+constexpr int kMaxEvanescent = 12;
+// The truncation the acceptance is checked at.
+constexpr int kOrder = 8;
+constexpr int kEvanescent = 10;
+
+Cd ToStd(const Complex<double>& z) { return {z.re, z.im}; }
+
+Body CoarseFlap() {
+  return ReadMeshFile(std::string(FLAPFARM_TEST_DATA_DIR) +
+                      "/reference/peers_single_flap/meshes/flap_coarse_x0.gdf");
+}
+
+struct Errors {
+  double added_mass = 0.0, damping = 0.0, excitation = 0.0;
+};
+
+// |a_ij - b_ij| / max(|b_ii|, |b_jj|), worst over i, j.
+double CouplingError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  double e = 0.0;
+  for (int i = 0; i < b.rows(); ++i) {
+    for (int j = 0; j < b.cols(); ++j) {
+      const double scale = std::max(std::abs(b(i, i)), std::abs(b(j, j)));
+      e = std::max(e, std::abs(a(i, j) - b(i, j)) / scale);
+    }
+  }
+  return e;
+}
+
+TEST(FlapArrayInteraction, ThreeFlapsMatchTheFullBemIn70Metres) {
+  Environment env;
+  env.depth_m = 70.0;
+  const std::vector<Eigen::Vector2d> positions = {{0.0, 0.0}, {27.0, 11.0}, {-7.0, 31.0}};
+  const std::vector<double> headings = {0.0, 30.0 * M_PI / 180.0};
+  const Body flap = CoarseFlap();
+  Mesh single;
+  single.bodies.push_back(flap);
+  const double radius = CircumscribingRadius(single) * 1.0001;
+  const std::vector<Mode> single_modes = {HingePitchMode(single, 0, 0.0, -kHingeDepth)};
+  Mesh array;
+  std::vector<Mode> array_modes;
+  for (size_t b = 0; b < positions.size(); ++b) {
+    Body copy = flap;
+    copy.name = "flap" + std::to_string(b);
+    TranslateBody(Eigen::Vector3d(positions[b].x(), positions[b].y(), 0.0), &copy);
+    array.bodies.push_back(copy);
+    array_modes.push_back(
+        HingePitchMode(array, static_cast<int>(b), positions[b].x(), -kHingeDepth));
+  }
+  std::printf("flap radius %.3f m; spacings %.1f, %.1f, %.1f m\n", radius,
+              (positions[1] - positions[0]).norm(), (positions[2] - positions[0]).norm(),
+              (positions[2] - positions[1]).norm());
+  Errors worst_accepted;
+  for (double omega : {0.5, 0.8, 1.1}) {
+    FrequencyResult full;
+    const BemSummary fs =
+        SolveFrequency(array, array_modes, env, omega, headings, BemOptions{}, &full);
+    ASSERT_EQ(fs.termination, Termination::kSuccess) << fs.BriefReport();
+    const PartialWaveBasis basis = MakePartialWaveBasis(omega, env, kMaxOrder, kMaxEvanescent);
+    BemSummary cs;
+    const BodyCharacteristics big = BodyCharacteristicsFromBem(single, single_modes, env, basis,
+                                                               radius, BemOptions{}, nullptr, &cs);
+    ASSERT_EQ(cs.termination, Termination::kSuccess) << cs.BriefReport();
+    std::printf(
+        "omega = %.2f rad/s (k a = %.2f): full BEM %.2f s, one flap's characteristics %.2f s\n"
+        "   N   M   A err    B err    X err   (coupling relative to the diagonal)\n",
+        omega, basis.wave_numbers[0] * radius, fs.wall_time_s, cs.wall_time_s);
+    for (int order : {2, 4, 6, 8, 10}) {
+      for (int evanescent : {0, 2, 4, 6, 10, 12}) {
+        if (order != kOrder && evanescent != kEvanescent) continue;  // a cross, not the square
+        const std::vector<BodyCharacteristics> types = {
+            TruncateCharacteristics(big, order, evanescent)};
+        std::vector<ArrayBody<double>> bodies;
+        for (const Eigen::Vector2d& p : positions) bodies.push_back({0, p.x(), p.y(), 0.0});
+        ArraySolution<double> s;
+        ASSERT_TRUE(SolveArray(types, bodies, headings, &s));
+        const int n = static_cast<int>(positions.size());
+        Eigen::MatrixXd a(n, n), b(n, n);
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) {
+            const Cd z = ToStd(s.radiation_force(i, j));
+            a(i, j) = -z.imag() / omega;
+            b(i, j) = -z.real();
+          }
+        }
+        Errors e;
+        e.added_mass = CouplingError(a, full.added_mass);
+        e.damping = CouplingError(b, full.damping);
+        for (int i = 0; i < n; ++i) {
+          for (size_t h = 0; h < headings.size(); ++h) {
+            const Cd x = ToStd(s.excitation[i](0, static_cast<int>(h)));
+            e.excitation = std::max(e.excitation, std::abs(x - full.excitation(i, h)) /
+                                                      std::abs(full.excitation(i, h)));
+          }
+        }
+        std::printf("  %2d  %2d  %.2e %.2e %.2e%s\n", order, evanescent, e.added_mass, e.damping,
+                    e.excitation,
+                    order == kOrder && evanescent == kEvanescent ? "  <- checked" : "");
+        if (order == kOrder && evanescent == kEvanescent) {
+          worst_accepted.added_mass = std::max(worst_accepted.added_mass, e.added_mass);
+          worst_accepted.damping = std::max(worst_accepted.damping, e.damping);
+          worst_accepted.excitation = std::max(worst_accepted.excitation, e.excitation);
+        }
+      }
+    }
+  }
+  EXPECT_LT(worst_accepted.added_mass, kMaxRelError);
+  EXPECT_LT(worst_accepted.damping, kMaxRelError);
+  EXPECT_LT(worst_accepted.excitation, kMaxRelError);
+}
+
+TEST(FlapArrayInteraction, RefusesFlapsWhoseCirclesOverlap) {
+  Environment env;
+  env.depth_m = 70.0;
+  Mesh single;
+  single.bodies.push_back(CoarseFlap());
+  const double radius = CircumscribingRadius(single) * 1.0001;
+  const PartialWaveBasis basis = MakePartialWaveBasis(0.8, env, 2, 1);
+  BodyCharacteristics c;
+  c.basis = basis;
+  c.radius_m = radius;
+  // Two flaps side by side 15 m apart (18 m wide): their circles overlap though the flaps do not.
+  EXPECT_THROW(CheckArrayLayout({c}, {0, 0}, {0.0, 0.0}, {0.0, 15.0}), InputError);
+  CheckArrayLayout({c}, {0, 0}, {0.0, 0.0}, {0.0, 2.0 * radius + 0.1});
+}
+
+}  // namespace
+}  // namespace flapfarm::hydro
