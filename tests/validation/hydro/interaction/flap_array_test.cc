@@ -5,6 +5,7 @@
 // must agree within 1 % (issue 14), coupling terms relative to the diagonal; the truncation's
 // effect is printed as a table.
 
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "hydro/interaction/interaction_solver.h"
 #include "hydro/mesh/mesh_io.h"
 #include "hydro/mesh/mesh_transform.h"
+#include "opt/jet_traits.h"
 
 namespace flapfarm::hydro {
 namespace {
@@ -140,6 +142,106 @@ TEST(FlapArrayInteraction, ThreeFlapsMatchTheFullBemIn70Metres) {
   EXPECT_LT(worst_accepted.added_mass, kMaxRelError);
   EXPECT_LT(worst_accepted.damping, kMaxRelError);
   EXPECT_LT(worst_accepted.excitation, kMaxRelError);
+}
+
+// One flap's characteristics at omega in 70 m, truncated at (order, evanescent).
+BodyCharacteristics CoarseFlapCharacteristics(double omega, int order, int evanescent) {
+  Environment env;
+  env.depth_m = 70.0;
+  Mesh single;
+  single.bodies.push_back(CoarseFlap());
+  const std::vector<Mode> modes = {HingePitchMode(single, 0, 0.0, -kHingeDepth)};
+  BemSummary summary;
+  const BodyCharacteristics c = BodyCharacteristicsFromBem(
+      single, modes, env, MakePartialWaveBasis(omega, env, order, evanescent),
+      CircumscribingRadius(single) * 1.0001, BemOptions{}, nullptr, &summary);
+  EXPECT_EQ(summary.termination, Termination::kSuccess) << summary.BriefReport();
+  return c;
+}
+
+// The hinge coefficients of a layout: radiation force -(i omega A + B) and excitation per
+// heading, flattened for comparisons.
+template <typename T>
+std::vector<Complex<T>> LayoutCoefficients(const BodyCharacteristics& flap,
+                                           const std::vector<ArrayBody<T>>& bodies,
+                                           const std::vector<double>& headings) {
+  ArraySolution<T> s;
+  EXPECT_TRUE(SolveArray({flap}, bodies, headings, &s));
+  std::vector<Complex<T>> out = s.radiation_force.data;
+  for (const DenseMatrix<Complex<T>>& x : s.excitation) {
+    out.insert(out.end(), x.data.begin(), x.data.end());
+  }
+  return out;
+}
+
+// The whole problem turned by psi about the vertical (positions, every flap's orientation and
+// the heading) is the same problem: the hinge coefficients must not change. This checks the
+// turning of the characteristics into the global frame on a body that is not axisymmetric.
+TEST(FlapArrayInteraction, TurningTheWholeProblemChangesNothing) {
+  constexpr double kMaxRelChange = 1e-9;  // rounding of two interaction solves
+  const BodyCharacteristics flap = CoarseFlapCharacteristics(0.9, 6, 4);
+  const std::vector<Eigen::Vector2d> positions = {{0.0, 0.0}, {27.0, 11.0}, {-7.0, 31.0}};
+  const std::vector<double> orientations = {0.0, 0.3, -0.5};
+  const double beta = 0.2;
+  for (double psi : {0.7, 2.0}) {
+    std::vector<ArrayBody<double>> plain, turned;
+    for (size_t b = 0; b < positions.size(); ++b) {
+      const Eigen::Vector2d p = positions[b];
+      plain.push_back({0, p.x(), p.y(), orientations[b]});
+      turned.push_back({0, std::cos(psi) * p.x() - std::sin(psi) * p.y(),
+                        std::sin(psi) * p.x() + std::cos(psi) * p.y(), orientations[b] + psi});
+    }
+    const std::vector<Complex<double>> a = LayoutCoefficients(flap, plain, {beta});
+    const std::vector<Complex<double>> b = LayoutCoefficients(flap, turned, {beta + psi});
+    double scale = 0.0, change = 0.0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      scale = std::max(scale, std::abs(ToStd(a[i])));
+      change = std::max(change, std::abs(ToStd(a[i]) - ToStd(b[i])));
+    }
+    // An orientation that is wrongly applied changes them by O(1): the flaps' own orientations
+    // differ, so no symmetry hides it.
+    EXPECT_LT(change / scale, kMaxRelChange) << "psi = " << psi;
+  }
+}
+
+TEST(FlapArrayInteraction, DerivativesWithRespectToPositionsAndOrientationsMatchFiniteDifferences) {
+  // Central differences with a 1e-5 m (1e-6 rad) step: truncation ~1e-10 relative, rounding
+  // ~1e-16 / 1e-5 ~ 1e-11 of |f| / step, so 1e-6 of the coefficient scale per metre is wide.
+  constexpr double kMaxRelErrorFiniteDifference = 1e-6;
+  using Jet = ceres::Jet<double, 9>;
+  const BodyCharacteristics flap = CoarseFlapCharacteristics(0.9, 4, 4);
+  const std::vector<double> x = {0.0, 0.0, 0.1, 27.0, 11.0, 0.3, -7.0, 31.0, -0.5};
+  const std::vector<double> headings = {0.0, 0.6};
+  std::vector<ArrayBody<Jet>> jets;
+  for (int b = 0; b < 3; ++b) {
+    jets.push_back(
+        {0, Jet(x[3 * b], 3 * b), Jet(x[3 * b + 1], 3 * b + 1), Jet(x[3 * b + 2], 3 * b + 2)});
+  }
+  const std::vector<Complex<Jet>> f = LayoutCoefficients(flap, jets, headings);
+  auto at = [&](const std::vector<double>& v) {
+    std::vector<ArrayBody<double>> bodies;
+    for (int b = 0; b < 3; ++b) bodies.push_back({0, v[3 * b], v[3 * b + 1], v[3 * b + 2]});
+    return LayoutCoefficients(flap, bodies, headings);
+  };
+  double worst = 0.0;
+  for (int k = 0; k < 9; ++k) {
+    const bool angle = k % 3 == 2;
+    const double h = angle ? 1e-6 : 1e-5;
+    const double unit = angle ? 1.0 : 30.0;  // [m per unit]: the coefficient scale per metre
+                                             // is |f| / spacing, per radian |f|
+    std::vector<double> up = x, down = x;
+    up[k] += h;
+    down[k] -= h;
+    const std::vector<Complex<double>> fu = at(up), fd = at(down);
+    for (size_t i = 0; i < f.size(); ++i) {
+      const Cd numeric = (ToStd(fu[i]) - ToStd(fd[i])) / (2 * h);
+      const Cd exact(f[i].re.v[k], f[i].im.v[k]);
+      const double scale = std::abs(Cd(f[i].re.a, f[i].im.a)) / unit;
+      worst = std::max(worst, std::abs(exact - numeric) / scale);
+    }
+  }
+  std::printf("hinge A, B, X derivatives (x, y, orientation of 3 flaps): worst %.2e\n", worst);
+  EXPECT_LT(worst, kMaxRelErrorFiniteDifference);
 }
 
 TEST(FlapArrayInteraction, RefusesFlapsWhoseCirclesOverlap) {
