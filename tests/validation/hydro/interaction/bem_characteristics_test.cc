@@ -9,11 +9,13 @@
 
 #include <cmath>
 #include <complex>
+#include <string>
 
 #include "hydro/interaction/body_characteristics.h"
 #include "hydro/interaction/interaction_solver.h"
 #include "hydro/interaction/linton_evans.h"
 #include "hydro/mesh/mesh_generators.h"
+#include "hydro/mesh/mesh_transform.h"
 #include "hydro/waves/dispersion.h"
 
 namespace flapfarm::hydro {
@@ -141,6 +143,94 @@ TEST(BemCharacteristics, CylinderArraysFromTheBemDtmMatchLintonEvans) {
       "cylinder arrays (spacing 4a, ka = 1) from the BEM DTM against Linton & Evans: "
       "worst %.2e of the largest force\n",
       worst);
+}
+
+}  // namespace
+}  // namespace flapfarm::hydro
+
+namespace flapfarm::hydro {
+namespace {
+
+// flapfarm's full many-body BEM on Linton & Evans's arrays (2 and 4 cylinders, spacing 4a): the
+// same exact solution, now through the BEM alone. The difference is the BEM's discretisation
+// error, as for one cylinder (finite_depth_test.cc: < 2 % at 0.15 m panels). Measured 2026-12-24,
+// worst over headings 0/45/90 deg and cylinders, relative to the largest force:
+//   ka                  0.5      1.0      2.0
+//   2 cyl, 0.15 m, lid  0.48 %   1.05 %   2.50 %
+//   4 cyl, 0.25 m, lid  0.44 %   0.31 %   3.65 %
+//   2 cyl, no lid                0.18 %   1.07 %
+//   4 cyl, no lid                0.42 %   1.96 %
+// The default interior lid (irregular-frequency removal) costs accuracy at ka = 2, as issue 14
+// reports for one cylinder (1.4-1.8 % with the lid, 0.4 % without, on fine meshes): an open BEM
+// question, not the interaction model's. Below the first irregular frequency (J0(ka) = 0, ka =
+// 2.405) the lid is not needed, so ka = 2 is checked without it.
+constexpr double kMaxRelErrorFullBem = 0.015;       // with the lid, ka <= 1: 3x the worst
+constexpr double kMaxRelErrorFullBemNoLid = 0.025;  // without, ka <= 2: the 4-cylinder 0.25 m
+                                                    // mesh's 1.96 % with a margin
+
+void ExpectFullBemMatchesLintonEvans(const std::vector<Eigen::Vector2d>& centres, double panel,
+                                     double ka, bool lid, double tolerance) {
+  Environment env;
+  env.depth_m = kDepth;
+  const double k = ka / kRadius;
+  const double omega = AngularFrequencyFromWaveNumber(k, kDepth, env.g_m_s2);
+  BottomMountedCylinderGeometry geometry;
+  geometry.radius_m = kRadius;
+  geometry.water_depth_m = kDepth;
+  geometry.panel_size_m = panel;
+  Mesh mesh;
+  std::vector<Mode> modes;
+  for (size_t b = 0; b < centres.size(); ++b) {
+    Body body = MakeBottomMountedCylinder(geometry, "cylinder" + std::to_string(b));
+    TranslateBody(Eigen::Vector3d(centres[b].x(), centres[b].y(), 0.0), &body);
+    mesh.bodies.push_back(body);
+    const Eigen::Vector3d centre(centres[b].x(), centres[b].y(), 0.0);
+    const std::vector<Mode> rigid = RigidBodyModes(mesh, static_cast<int>(b), centre);
+    modes.push_back(rigid[0]);
+    modes.push_back(rigid[1]);
+  }
+  const std::vector<double> headings = {0.0, M_PI / 4, M_PI / 2};
+  FrequencyResult r;
+  BemOptions options;
+  options.remove_irregular_frequencies = lid;
+  const BemSummary s = SolveFrequency(mesh, modes, env, omega, headings, options, &r);
+  ASSERT_EQ(s.termination, Termination::kSuccess) << s.BriefReport();
+  double worst = 0.0;
+  for (int h = 0; h < 3; ++h) {
+    const std::vector<CylinderForce> le =
+        LintonEvansForces(k, kDepth, kRadius, centres, headings[h], 12, env.rho_kg_m3, env.g_m_s2);
+    double scale = 0.0;
+    for (const CylinderForce& f : le) scale = std::max({scale, std::abs(f.x), std::abs(f.y)});
+    for (size_t b = 0; b < centres.size(); ++b) {
+      const double e = std::max(std::abs(r.excitation(2 * b, h) - le[b].x),
+                                std::abs(r.excitation(2 * b + 1, h) - le[b].y)) /
+                       scale;
+      worst = std::max(worst, e);
+      EXPECT_LT(e, tolerance) << centres.size() << " cylinders, ka " << ka << ", heading " << h
+                              << ", body " << b;
+    }
+  }
+  std::printf(
+      "%zu cylinders, ka = %.1f, %.2f m panels (%d + %d lid), %.1f s: full BEM against "
+      "Linton & Evans, worst %.2e of the largest force\n",
+      centres.size(), ka, panel, s.panel_count, s.lid_panel_count, s.wall_time_s, worst);
+}
+
+const std::vector<Eigen::Vector2d> kPair = {{-2, 0}, {2, 0}};
+const std::vector<Eigen::Vector2d> kSquare = {{2, 2}, {-2, 2}, {-2, -2}, {2, -2}};
+
+TEST(CylinderArrays, FullBemWithItsDefaultLidMatchesLintonEvansUpToKaOne) {
+  for (double ka : {0.5, 1.0}) {
+    ExpectFullBemMatchesLintonEvans(kPair, 0.15, ka, true, kMaxRelErrorFullBem);
+    ExpectFullBemMatchesLintonEvans(kSquare, 0.25, ka, true, kMaxRelErrorFullBem);
+  }
+}
+
+TEST(CylinderArrays, FullBemWithoutTheLidMatchesLintonEvansUpToKaTwo) {
+  for (double ka : {1.0, 2.0}) {
+    ExpectFullBemMatchesLintonEvans(kPair, 0.15, ka, false, kMaxRelErrorFullBemNoLid);
+    ExpectFullBemMatchesLintonEvans(kSquare, 0.25, ka, false, kMaxRelErrorFullBemNoLid);
+  }
 }
 
 }  // namespace
