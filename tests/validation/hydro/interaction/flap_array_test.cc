@@ -244,6 +244,101 @@ TEST(FlapArrayInteraction, DerivativesWithRespectToPositionsAndOrientationsMatch
   EXPECT_LT(worst, kMaxRelErrorFiniteDifference);
 }
 
+// The radiation characteristics carry the radiated energy: far from the body the outgoing
+// propagating waves R_0n(q) H2_n(kr) e^{i n theta} Z_0 per unit velocity of mode q carry the
+// mean power 2 omega rho N_0 sum_n |R_0n|^2 (|H2_n(kr)|^2 -> 2 / (pi k r)), which is B_qq / 2:
+//   B_pq = 4 omega rho N_0 Re sum_n R_0n(p) conj(R_0n(q)),
+// against the BEM's near-field damping of the same solve.
+TEST(FlapArrayInteraction, RadiationCharacteristicsCarryTheRadiatedEnergy) {
+  // The far-field and near-field damping of one coarse BEM solve differ by its discretisation
+  // (hydro/bem/kochin.h's DampingFromKochin: the same relation through Kochin functions);
+  // measured 2026-12-24: -0.18 % at each of the three frequencies.
+  constexpr double kMaxRelErrorEnergy = 0.01;
+  Environment env;
+  env.depth_m = 70.0;
+  for (double omega : {0.5, 0.8, 1.1}) {
+    const BodyCharacteristics c = CoarseFlapCharacteristics(omega, 10, 0);
+    const PartialWaveBasis& basis = c.basis;
+    double sum = 0.0;
+    for (int n = -basis.max_order; n <= basis.max_order; ++n) {
+      sum += std::norm(c.radiation(basis.Index(0, n), 0));
+    }
+    const double far = 4.0 * omega * env.rho_kg_m3 * basis.DepthNorm(0) * sum;
+    std::printf("omega = %.2f: damping near field %.6e, far field %.6e (%+.3f %%)\n", omega,
+                c.damping(0, 0), far, 100 * (far / c.damping(0, 0) - 1));
+    EXPECT_NEAR(far / c.damping(0, 0), 1.0, kMaxRelErrorEnergy) << "omega " << omega;
+  }
+}
+
+// A cluster characterised whole: the reference dual flap (two flaps 15 m apart, one body of the
+// interaction model with two modes, as issue 14 asks for a platform's flaps) beside a third
+// single flap, against the full BEM of all three flaps (measured 2026-12-24: A 0.018 %, B 0.29 %,
+// X 0.15 % worst; the acceptance's 1 %).
+TEST(FlapArrayInteraction, AClusterOfTwoFlapsBesideASingleFlapMatchesTheFullBem) {
+  constexpr double kSeparation = 15.0;  // [m] inside the pair (DESIGN.md: front at -d/2)
+  Environment env;
+  env.depth_m = 70.0;
+  const Body flap = CoarseFlap();
+  Mesh pair;
+  pair.bodies.push_back(PlacedCopy(flap, -kSeparation / 2, "front"));
+  pair.bodies.push_back(PlacedCopy(flap, +kSeparation / 2, "back"));
+  const std::vector<Mode> pair_modes = {HingePitchMode(pair, 0, -kSeparation / 2, -kHingeDepth),
+                                        HingePitchMode(pair, 1, +kSeparation / 2, -kHingeDepth)};
+  Mesh single;
+  single.bodies.push_back(flap);
+  const std::vector<Mode> single_modes = {HingePitchMode(single, 0, 0.0, -kHingeDepth)};
+  const Eigen::Vector2d third(10.0, 36.0);  // the single flap's centre [m]
+  Mesh full;
+  full.bodies = pair.bodies;
+  Body moved = flap;
+  moved.name = "third";
+  TranslateBody(Eigen::Vector3d(third.x(), third.y(), 0.0), &moved);
+  full.bodies.push_back(moved);
+  std::vector<Mode> full_modes = pair_modes;
+  full_modes.push_back(HingePitchMode(full, 2, third.x(), -kHingeDepth));
+  const std::vector<double> headings = {0.0, 0.5};
+  double worst = 0.0;
+  for (double omega : {0.6, 1.0}) {
+    const PartialWaveBasis basis = MakePartialWaveBasis(omega, env, kOrder, kEvanescent);
+    BemSummary s1, s2;
+    const BodyCharacteristics cluster =
+        BodyCharacteristicsFromBem(pair, pair_modes, env, basis,
+                                   CircumscribingRadius(pair) * 1.0001, BemOptions{}, nullptr, &s1);
+    const BodyCharacteristics lone = BodyCharacteristicsFromBem(
+        single, single_modes, env, basis, CircumscribingRadius(single) * 1.0001, BemOptions{},
+        nullptr, &s2);
+    ASSERT_EQ(s1.termination, Termination::kSuccess) << s1.BriefReport();
+    ASSERT_EQ(s2.termination, Termination::kSuccess) << s2.BriefReport();
+    ArraySolution<double> s;
+    ASSERT_TRUE(SolveArray({cluster, lone}, {{0, 0.0, 0.0, 0.0}, {1, third.x(), third.y(), 0.0}},
+                           headings, &s));
+    FrequencyResult r;
+    const BemSummary fs = SolveFrequency(full, full_modes, env, omega, headings, BemOptions{}, &r);
+    ASSERT_EQ(fs.termination, Termination::kSuccess) << fs.BriefReport();
+    Eigen::MatrixXd a(3, 3), b(3, 3);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        const Cd z = ToStd(s.radiation_force(i, j));
+        a(i, j) = -z.imag() / omega;
+        b(i, j) = -z.real();
+      }
+    }
+    double ex = 0.0;
+    for (size_t h = 0; h < headings.size(); ++h) {
+      const Cd x[3] = {ToStd(s.excitation[0](0, static_cast<int>(h))),
+                       ToStd(s.excitation[0](1, static_cast<int>(h))),
+                       ToStd(s.excitation[1](0, static_cast<int>(h)))};
+      for (int i = 0; i < 3; ++i) {
+        ex = std::max(ex, std::abs(x[i] - r.excitation(i, h)) / std::abs(r.excitation(i, h)));
+      }
+    }
+    const double ea = CouplingError(a, r.added_mass), eb = CouplingError(b, r.damping);
+    std::printf("cluster + flap, omega = %.2f: A %.2e, B %.2e, X %.2e\n", omega, ea, eb, ex);
+    worst = std::max({worst, ea, eb, ex});
+  }
+  EXPECT_LT(worst, kMaxRelError);
+}
+
 TEST(FlapArrayInteraction, RefusesFlapsWhoseCirclesOverlap) {
   Environment env;
   env.depth_m = 70.0;
