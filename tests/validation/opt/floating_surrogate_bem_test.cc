@@ -1,0 +1,212 @@
+// The floating system's surrogate (opt/floating_surrogate.h) against the direct coupled BEM at a
+// separation it was not built from, on the coarse setting of floating_system_loads_test.cc
+// (platform panels 4 m, flap panels 3 m, 10 frequencies 0.16-1.78 rad/s): built from d = 30, 40,
+// 50, 60 m, held out at 45 m (~11 s). It reproduces its samples, its d-derivative is the
+// derivative of its values, its coefficients are close to the BEM's where the knots resolve the
+// waves, and the bridge (opt::EvaluateFloatingSystem) on it gives the held-out design's AEP,
+// design tension and steel mass.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "base/error.h"
+#include "hydro/dynamics/flap_properties.h"
+#include "opt/floating_surrogate.h"
+#include "opt/floating_system_loads.h"
+
+namespace flapfarm::opt {
+namespace {
+
+constexpr double kHeldOut = 45.0;  // [m]
+// The splines interpolate their samples: rounding only.
+constexpr double kAtKnots = 1e-12;
+// Held-out coefficient errors (relative, see FloatingSurrogateError) over the frequencies whose
+// waves the 10 m knot spacing resolves: omega <= 0.9 rad/s (periods >= 7 s, the band of the
+// two-flap surrogate's 3 % target in opt/surrogate.h; wavelength >= 77 m, ~8 knot spacings).
+// Measured on this setting: radiation 0.80 %, X 2.97 %, flap force rows 5.9 % (largest at the
+// lowest frequency), Kochin 2.0 %. Above it the errors grow with the frequency (1.06 rad/s: 13 %,
+// 12 %, 46 %, 12 %; 1.78 rad/s: 280 %), which needs denser knots; the bridge test below covers
+// the whole grid through what it computes.
+constexpr double kMaxResolvedOmega = 0.9;  // [rad/s]
+constexpr double kMaxCoefficientError = 0.04;
+constexpr double kMaxFlapForceError = 0.08;
+// The bridge's outputs on the surrogate against the bridge on the BEM at the held-out separation,
+// over the whole grid (the storm and the climate bins); measured AEP 0.40 %, design tension
+// 0.55 %, steel 0.20 %. The bound is the two-flap surrogate's default AEP target (1 %,
+// RefinementOptions::target_aep_relative_error); the loads get the same.
+constexpr double kMaxOutputError = 0.01;
+// d/dd against central differences of At with step kStep: the spline's third derivative is
+// piecewise constant, so the error is rounding over the step (values ~1e7, step 1e-3 m).
+constexpr double kStep = 1e-3;                // [m]
+constexpr double kMaxDerivativeError = 1e-6;  // relative to the block's largest derivative
+
+FloatingSystemLoadsInputs Inputs(double d) {
+  FloatingSystemLoadsInputs in;
+  in.geometry.separation_m = d;
+  in.geometry.panel_size_m = 4.0;
+  in.geometry.ballast_density_kg_m3 = 3000.0;
+  in.flap_geometry.panel_size_m = 3.0;
+  hydro::FlapProperties flap;
+  hydro::SetMassProperties(127e3, 1.85e6, 0.0, -3.9, &flap);
+  hydro::PtoSettings pto;
+  pto.damping_n_m_s_rad = 1e7;
+  in.array = hydro::FlapArray::Uniform(2, flap, pto);
+  in.flap_mass.mass_kg = 127e3;
+  in.flap_mass.centre_of_gravity_m = Eigen::Vector3d(0.0, 0.0, -3.9);
+  in.flap_mass.inertia_about_cg_kg_m2.diagonal() = Eigen::Vector3d(4.4e6, 1.85e6, 3.5e6);
+  in.climate = {{1.75, 8.5, 0.6}, {3.25, 10.5, 0.4}};
+  in.storm_hs_m = 12.49;  // the study's design storm (Dunkle et al. 2020)
+  in.storm_te_s = 16.68;
+  in.spread.fairlead_depth_m = 8.0;
+  in.mooring.load.current_drag_area_m2 = 740.0;  // studies/platform_mooring.toml's derivation
+  in.pontoon_drag_coefficient = 2.0;
+  return in;
+}
+
+struct Bem {
+  hydro::FloatingSystemMesh mesh;
+  hydro::FloatingSystemModel model;
+  FloatingSystemSample sample;
+};
+
+Bem Solve(double d) {
+  Bem b;
+  const FloatingSystemLoadsInputs in = Inputs(d);
+  b.mesh = hydro::MakeFloatingSystem(in.geometry, in.flap_geometry);
+  b.model = hydro::BuildFloatingSystemModel(b.mesh);
+  std::vector<double> omegas;
+  for (int k = 0; k < 10; ++k) omegas.push_back(0.16 + 0.18 * k);
+  b.sample.separation_m = d;
+  const hydro::SweepSummary sweep =
+      hydro::SolveFloatingSystem(b.model, hydro::Environment{}, omegas, {0.0}, hydro::BemOptions{},
+                                 nullptr, &b.sample.database);
+  EXPECT_EQ(sweep.termination, hydro::Termination::kSuccess) << sweep.BriefReport();
+  return b;
+}
+
+struct Fixture {
+  std::vector<FloatingSystemSample> samples;
+  Bem held_out;
+  FloatingSystemSurrogate surrogate;
+};
+
+const Fixture& Get() {
+  static const Fixture* f = [] {
+    auto* x = new Fixture;
+    for (double d : {30.0, 40.0, 50.0, 60.0}) x->samples.push_back(Solve(d).sample);
+    x->held_out = Solve(kHeldOut);
+    x->surrogate = FloatingSystemSurrogate::Build(x->samples);
+    return x;
+  }();
+  return *f;
+}
+
+double MaxRelative(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {
+  const double scale = b.cwiseAbs().maxCoeff();
+  return scale > 0.0 ? (a - b).cwiseAbs().maxCoeff() / scale : (a - b).cwiseAbs().maxCoeff();
+}
+
+TEST(FloatingSurrogate, ReproducesItsSamples) {
+  const Fixture& f = Get();
+  for (const FloatingSystemSample& s : f.samples) {
+    hydro::FloatingSystemDatabase db;
+    f.surrogate.At(s.separation_m, &db);
+    for (size_t w = 0; w < db.hydro.omegas.size(); ++w) {
+      EXPECT_LT(MaxRelative(db.hydro.added_mass[w], s.database.hydro.added_mass[w]), kAtKnots);
+      EXPECT_LT(MaxRelative(db.hydro.excitation[w], s.database.hydro.excitation[w]), kAtKnots);
+      EXPECT_LT(MaxRelative(db.bodies.damping[w], s.database.bodies.damping[w]), kAtKnots);
+      EXPECT_LT(MaxRelative(db.kochin[w].radiation, s.database.kochin[w].radiation), kAtKnots);
+    }
+  }
+}
+
+TEST(FloatingSurrogate, DerivativeIsTheDerivativeOfItsValues) {
+  const Fixture& f = Get();
+  hydro::FloatingSystemDatabase db, d_db, plus, minus;
+  f.surrogate.At(kHeldOut, &db, &d_db);
+  f.surrogate.At(kHeldOut + kStep, &plus);
+  f.surrogate.At(kHeldOut - kStep, &minus);
+  for (size_t w = 0; w < db.hydro.omegas.size(); ++w) {
+    auto fd = [&](const Eigen::MatrixXcd& p, const Eigen::MatrixXcd& m) {
+      return Eigen::MatrixXcd((p - m) / (2.0 * kStep));
+    };
+    EXPECT_LT(MaxRelative(fd(plus.hydro.added_mass[w].cast<std::complex<double>>(),
+                             minus.hydro.added_mass[w].cast<std::complex<double>>()),
+                          d_db.hydro.added_mass[w].cast<std::complex<double>>()),
+              kMaxDerivativeError);
+    EXPECT_LT(MaxRelative(fd(plus.hydro.excitation[w], minus.hydro.excitation[w]),
+                          d_db.hydro.excitation[w]),
+              kMaxDerivativeError);
+    EXPECT_LT(MaxRelative(fd(plus.bodies.excitation[w], minus.bodies.excitation[w]),
+                          d_db.bodies.excitation[w]),
+              kMaxDerivativeError);
+    EXPECT_LT(MaxRelative(fd(plus.kochin[w].radiation, minus.kochin[w].radiation),
+                          d_db.kochin[w].radiation),
+              kMaxDerivativeError);
+  }
+}
+
+TEST(FloatingSurrogate, MatchesTheBemAtAHeldOutSeparation) {
+  const Fixture& f = Get();
+  for (double omega : f.held_out.sample.database.hydro.omegas) {
+    std::printf(
+        "held out: %s\n",
+        MeasureFloatingSurrogateError(f.surrogate, f.held_out.sample, omega).BriefReport().c_str());
+  }
+  const FloatingSurrogateError e =
+      MeasureFloatingSurrogateError(f.surrogate, f.held_out.sample, kMaxResolvedOmega);
+  EXPECT_LT(e.radiation_relative, kMaxCoefficientError);
+  EXPECT_LT(e.excitation_relative, kMaxCoefficientError);
+  EXPECT_LT(e.body_force_relative, kMaxFlapForceError);
+  EXPECT_LT(e.kochin_relative, kMaxCoefficientError);
+}
+
+TEST(FloatingSurrogate, TheBridgeOnItGivesTheHeldOutDesign) {
+  const Fixture& f = Get();
+  const FloatingSystemLoadsInputs in = Inputs(kHeldOut);
+  hydro::FloatingSystemDatabase db;
+  f.surrogate.At(kHeldOut, &db);
+  FloatingSystemLoads direct, modelled;
+  const FloatingSystemLoadsSummary sd = EvaluateFloatingSystem(
+      f.held_out.mesh, f.held_out.model, f.held_out.sample.database, in, &direct);
+  const FloatingSystemLoadsSummary ss =
+      EvaluateFloatingSystem(f.held_out.mesh, f.held_out.model, db, in, &modelled);
+  ASSERT_EQ(sd.termination, cost::Termination::kConverged) << sd.BriefReport();
+  ASSERT_EQ(ss.termination, cost::Termination::kConverged) << ss.BriefReport();
+  const double aep = std::abs(modelled.aep_wh / direct.aep_wh - 1.0);
+  const double tension =
+      std::abs(modelled.mooring.design_tension_n / direct.mooring.design_tension_n - 1.0);
+  const double steel = std::abs(modelled.steel_mass_kg / direct.steel_mass_kg - 1.0);
+  std::printf(
+      "bridge at d = %.1f m, surrogate vs BEM: AEP %.3g %%, design tension %.3g %%, steel "
+      "%.3g %%\n",
+      kHeldOut, 100 * aep, 100 * tension, 100 * steel);
+  EXPECT_LT(aep, kMaxOutputError);
+  EXPECT_LT(tension, kMaxOutputError);
+  EXPECT_LT(steel, kMaxOutputError);
+}
+
+TEST(FloatingSurrogate, RefusesWhatItCannotModel) {
+  const Fixture& f = Get();
+  hydro::FloatingSystemDatabase db;
+  auto key_of = [&](auto&& call) {
+    try {
+      call();
+    } catch (const InputError& error) {
+      return error.key();
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(key_of([&] { f.surrogate.At(29.0, &db); }), "separation_m");
+  EXPECT_EQ(key_of([&] { f.surrogate.At(61.0, &db); }), "separation_m");
+  std::vector<FloatingSystemSample> two(f.samples.begin(), f.samples.begin() + 2);
+  EXPECT_EQ(key_of([&] { FloatingSystemSurrogate::Build(two); }), "floating_surrogate");
+  std::vector<FloatingSystemSample> twice = f.samples;
+  twice.push_back(f.samples.front());
+  EXPECT_EQ(key_of([&] { FloatingSystemSurrogate::Build(twice); }), "floating_surrogate");
+}
+
+}  // namespace
+}  // namespace flapfarm::opt
