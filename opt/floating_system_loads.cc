@@ -9,6 +9,7 @@
 #include "base/error.h"
 #include "cost/mooring_stiffness.h"
 #include "hydro/bem/mean_drift.h"
+#include "hydro/bem/system_hydrostatics.h"
 #include "hydro/dynamics/floating_platform.h"
 #include "hydro/dynamics/system_model.h"
 #include "hydro/mesh/mesh_properties.h"
@@ -18,7 +19,6 @@ namespace flapfarm::opt {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kHoursPerYear = 8766.0;
 // A uniform grid to this relative accuracy (the BEM grid is built as w0 + k dw).
 constexpr double kUniformGridTolerance = 1e-9;
 // The most probable largest crest of a 3 h storm, 0.93 Hs: half the most probable largest height
@@ -154,88 +154,6 @@ cost::MooringSpreadOptions ColumnFairleads(const hydro::FloatingPlatformGeometry
   return s;
 }
 
-// The response of the system in one sea state, per unit wave amplitude, with its spectrum.
-struct SeaResponse {
-  std::vector<double> density;
-  std::vector<hydro::SystemSolution<double>> solutions;
-  hydro::DynamicsSummary summary;
-};
-
-// The pontoon's quadratic drag in heave and pitch, F = 1/2 rho Cd W dx |w| w per strip of the
-// pontoon (w the local vertical velocity, heave - x pitch), linearised stochastically per sea
-// state (Borgman 1967: b = sqrt(8 / pi) 1/2 rho Cd W dx sigma_w) into the platform's heave-pitch
-// damping block.
-struct PontoonDrag {
-  double length_m = 0.0;
-  double width_m = 0.0;
-  double drag_coefficient = 0.0;
-  double rho_kg_m3 = 1025.0;
-};
-constexpr int kPontoonStrips = 40;
-constexpr int kMaxViscousIterations = 60;
-constexpr double kViscousTolerance = 1e-4;  // relative change of the heave damping
-
-// (B33, B35, B55) implied by the solutions (system order, flaps first).
-Eigen::Vector3d PontoonDamping(const PontoonDrag& p, int n, const std::vector<double>& weight,
-                               const std::vector<double>& density, const std::vector<double>& omega,
-                               const std::vector<hydro::SystemSolution<double>>& solutions) {
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  const double dx = p.length_m / kPontoonStrips;
-  const double c = hydro::kStochasticLinearisationFactor * 0.5 * p.rho_kg_m3 * p.drag_coefficient *
-                   p.width_m * dx;
-  for (int j = 0; j < kPontoonStrips; ++j) {
-    const double x = -0.5 * p.length_m + (j + 0.5) * dx;
-    double var = 0.0;
-    for (size_t k = 0; k < solutions.size(); ++k) {
-      const Complex w = omega[k] * (ToStd(solutions[k].amplitude[n + 2]) -
-                                    x * ToStd(solutions[k].amplitude[n + 4]));
-      var += weight[k] * density[k] * std::norm(w);
-    }
-    const double sigma = std::sqrt(var);
-    b(0) += c * sigma;
-    b(1) -= c * sigma * x;
-    b(2) += c * sigma * x * x;
-  }
-  return b;
-}
-
-// The response in one sea state with the flaps' drag (SolveIrregularSystem) and the pontoon's
-// (the outer fixed point here, Newton-like averaging b <- (b + b_implied) / 2, which settles the
-// resonant case b_implied ~ 1 / b in a few steps).
-SeaResponse Respond(const std::vector<hydro::SystemCoefficients<double>>& grid,
-                    const hydro::SystemMechanics<double>& mech, const hydro::WaveSpectrum& spectrum,
-                    const std::vector<double>& omega, const hydro::DynamicsOptions& dynamics,
-                    const PontoonDrag& drag, const std::vector<double>& weight,
-                    Eigen::Vector3d* pontoon_damping) {
-  SeaResponse r;
-  r.density = spectrum.Density(omega);
-  const int n = mech.flap_count, m = mech.ModeCount();
-  hydro::SystemMechanics<double> mm = mech;
-  if (mm.damping.Empty()) {
-    mm.damping.Resize(m, m);
-    for (int i = 0; i < m; ++i)
-      for (int j = 0; j < m; ++j) mm.damping(i, j) = 0.0;
-  }
-  const hydro::DenseMatrix<double> base = mm.damping;
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  std::vector<double> kappa;
-  for (int it = 0; it < kMaxViscousIterations; ++it) {
-    mm.damping = base;
-    mm.damping(n + 2, n + 2) += b(0);
-    mm.damping(n + 2, n + 4) += b(1);
-    mm.damping(n + 4, n + 2) += b(1);
-    mm.damping(n + 4, n + 4) += b(2);
-    r.summary = hydro::SolveIrregularSystem(grid, r.density, mm, dynamics, &r.solutions, &kappa);
-    if (r.summary.termination == hydro::DynamicsTermination::kNumericalFailure) break;
-    if (!(drag.drag_coefficient > 0.0)) break;
-    const Eigen::Vector3d implied = PontoonDamping(drag, n, weight, r.density, omega, r.solutions);
-    if ((implied - b).norm() <= kViscousTolerance * implied.norm()) break;
-    b = it == 0 ? implied : Eigen::Vector3d(0.5 * (b + implied));
-  }
-  if (pontoon_damping != nullptr) *pontoon_damping = b;
-  return r;
-}
-
 // The six hinge-load components of flap i per unit wave amplitude (cost::HingeLoadComponent
 // order) at the point of the pontoon's axis under the hinge: the hinge force, and the moment of
 // the PTO's reaction on the platform plus the lever of the horizontal force.
@@ -255,6 +173,13 @@ std::string FloatingSystemLoadsSummary::BriefReport() const {
 }
 
 hydro::HydroCoefficients FloatingCoefficientsAt(const hydro::FloatingSystemModel& model,
+                                                const hydro::FloatingSystemDatabase& database,
+                                                int w, int h) {
+  return FloatingCoefficientsAt(model, model.transform, database, w, h);
+}
+
+hydro::HydroCoefficients FloatingCoefficientsAt(const hydro::FloatingSystemModel& model,
+                                                const Eigen::MatrixXd& transform,
                                                 const hydro::FloatingSystemDatabase& database,
                                                 int w, int h) {
   const int n = static_cast<int>(model.hinge_points_m.size());
@@ -277,8 +202,8 @@ hydro::HydroCoefficients FloatingCoefficientsAt(const hydro::FloatingSystemModel
   }
   // Force on flap i's wetted surface (its rigid surge and heave rows of the BEM) per system mode.
   const hydro::HydroDatabase& bodies = database.bodies;
-  const Eigen::MatrixXd a_t = bodies.added_mass[w] * model.transform.transpose();
-  const Eigen::MatrixXd b_t = bodies.damping[w] * model.transform.transpose();
+  const Eigen::MatrixXd a_t = bodies.added_mass[w] * transform.transpose();
+  const Eigen::MatrixXd b_t = bodies.damping[w] * transform.transpose();
   c.added_mass_force.resize(2 * n, m);
   c.radiation_damping_force.resize(2 * n, m);
   c.excitation_force.resize(2 * n);
@@ -293,6 +218,54 @@ hydro::HydroCoefficients FloatingCoefficientsAt(const hydro::FloatingSystemModel
     }
   }
   return c;
+}
+
+Eigen::MatrixXd FloatingTransformRate(const hydro::FloatingSystemModel& model) {
+  // SystemBodyKinematics is affine in the hinge points: its rate is its value with each hinge at
+  // dx_i/dd (x only) minus its value with the hinges at the origin.
+  const int n = static_cast<int>(model.hinge_points_m.size());
+  hydro::FloatingPlatformGeometry g;
+  g.flap_count = n;
+  g.separation_m = 1.0;
+  std::vector<hydro::SystemBody> at_rate, at_zero;
+  for (int b = 0; b <= n; ++b) {
+    hydro::SystemBody sb;
+    sb.body = &model.mesh.bodies[b];
+    sb.hinged = b > 0;
+    at_zero.push_back(sb);
+    if (b > 0) sb.hinge_point_m = Eigen::Vector3d(g.HingeX(b - 1), 0.0, 0.0);
+    at_rate.push_back(sb);
+  }
+  Eigen::MatrixXd rate = Eigen::MatrixXd::Zero(model.transform.rows(), model.transform.cols());
+  for (int b = 0; b <= n; ++b) {
+    rate.block(0, 6 * b, 6 + n, 6) =
+        (hydro::SystemBodyKinematics(at_rate, b, Eigen::Vector3d::Zero()) -
+         hydro::SystemBodyKinematics(at_zero, b, Eigen::Vector3d::Zero()))
+            .transpose();
+  }
+  return rate;
+}
+
+bool FloatingMechanicsInputs(const hydro::FloatingPlatformGeometry& g,
+                             const hydro::FloatingSystemStatics& statics,
+                             const Eigen::MatrixXd& mooring_stiffness, hydro::FlapArray* array,
+                             hydro::FloatingPlatform* platform, std::string* error) {
+  const int n = g.flap_count;
+  const Eigen::MatrixXd& c = statics.restoring;
+  *platform = hydro::FloatingPlatform{};
+  platform->structure.mass_kg = statics.platform.mass_kg;
+  platform->structure.cg_m = statics.platform.centre_of_gravity_m;
+  platform->structure.inertia_about_cg_kg_m2 = statics.platform.inertia_about_cg_kg_m2;
+  for (int i = 0; i < n; ++i) {
+    array->flaps[i].restoring_n_m_rad = c(6 + i, 6 + i);
+    platform->hinge_x_m.push_back(g.HingeX(i));
+    platform->flap_inertia_about_cg_kg_m2.push_back(statics.flaps[i].inertia_about_cg_kg_m2);
+  }
+  platform->platform_stiffness = c.topLeftCorner(6, 6);
+  platform->hinge_platform_stiffness = c.block(6, 0, n, 6);
+  platform->platform_hinge_stiffness = c.block(0, 6, 6, n);
+  platform->mooring_stiffness = mooring_stiffness;
+  return platform->IsValid(*array, error);
 }
 
 FloatingSystemLoadsSummary EvaluateFloatingSystem(const hydro::FloatingSystemMesh& mesh,
@@ -434,29 +407,17 @@ FloatingSystemLoadsSummary EvaluateFloatingSystem(const hydro::FloatingSystemMes
     // 1. Statics at this steel.
     const hydro::MassProperties steel_props = SteelMassProperties(g, steel);
     out->statics = hydro::ComputeFloatingSystemStatics(g, mesh, steel_props, in.flap_mass, env);
-    const Eigen::MatrixXd& c = out->statics.restoring;
     hydro::FlapArray array = in.array;
     hydro::FloatingPlatform platform;
-    platform.structure.mass_kg = out->statics.platform.mass_kg;
-    platform.structure.cg_m = out->statics.platform.centre_of_gravity_m;
-    platform.structure.inertia_about_cg_kg_m2 = out->statics.platform.inertia_about_cg_kg_m2;
-    for (int i = 0; i < n; ++i) {
-      array.flaps[i].restoring_n_m_rad = c(6 + i, 6 + i);
-      platform.hinge_x_m.push_back(g.HingeX(i));
-      platform.flap_inertia_about_cg_kg_m2.push_back(out->statics.flaps[i].inertia_about_cg_kg_m2);
-    }
-    platform.platform_stiffness = c.topLeftCorner(6, 6);
-    platform.hinge_platform_stiffness = c.block(6, 0, n, 6);
-    platform.platform_hinge_stiffness = c.block(0, 6, 6, n);
-    if (!platform.IsValid(array, &error)) {
+    if (!FloatingMechanicsInputs(g, out->statics, k_moor, &array, &platform, &error)) {
       return fail(cost::Termination::kInvalidInput, error);
     }
 
     // 2-3. The storm response on the current mooring stiffness, the drift and the mooring loads.
-    platform.mooring_stiffness = k_moor;
     mech = hydro::FloatingPlatformMechanics<double>(array, platform, env);
-    const SeaResponse sr = Respond(grid, mech, storm, omega, in.dynamics, pontoon_drag, weight,
-                                   &storm_pontoon_damping);
+    const FloatingSeaResponse<double> sr =
+        RespondInSea(grid, mech, storm, omega, in.dynamics, pontoon_drag, weight);
+    storm_pontoon_damping << sr.pontoon_damping[0], sr.pontoon_damping[1], sr.pontoon_damping[2];
     if (sr.summary.termination == hydro::DynamicsTermination::kNumericalFailure) {
       return fail(cost::Termination::kNumericalFailure, "storm response: " + sr.summary.message);
     }
@@ -523,26 +484,9 @@ FloatingSystemLoadsSummary EvaluateFloatingSystem(const hydro::FloatingSystemMes
         hydro::FloatingPlatformMechanics<double>(array, platform, env);
     loads.fatigue.clear();
     double energy_wh = 0.0;
-    for (const SeaStateBin& bin : in.climate) {
-      if (!(bin.probability > 0.0) || !(bin.hs_m > 0.0)) continue;
-      const hydro::WaveSpectrum spectrum =
-          hydro::WaveSpectrum::FromEnergyPeriod(in.spectrum, bin.hs_m, bin.te_s);
-      const SeaResponse br =
-          Respond(grid, bin_mech, spectrum, omega, in.dynamics, pontoon_drag, weight, nullptr);
-      if (br.summary.termination == hydro::DynamicsTermination::kNumericalFailure) {
-        return fail(cost::Termination::kNumericalFailure,
-                    "response in the bin Hs " + std::to_string(bin.hs_m) + " m, Te " +
-                        std::to_string(bin.te_s) + " s: " + br.summary.message);
-      }
+    const auto fatigue_of = [&](const SeaStateBin& bin, const FloatingSeaResponse<double>& br) {
       const int peak = static_cast<int>(std::max_element(br.density.begin(), br.density.end()) -
                                         br.density.begin());
-      double power = 0.0;
-      for (int w = 0; w < nw; ++w) {
-        for (double p : br.solutions[w].absorbed_power_w) {
-          power += weight[w] * br.density[w] * 2.0 * p;
-        }
-      }
-      energy_wh += kHoursPerYear * bin.probability * power;
       cost::FloatingFatigueSeaState fs;
       fs.probability = bin.probability;
       for (int i = 0; i < n; ++i) {
@@ -562,6 +506,10 @@ FloatingSystemLoadsSummary EvaluateFloatingSystem(const hydro::FloatingSystemMes
         fs.load_std.push_back(std_loads);
       }
       loads.fatigue.push_back(fs);
+    };
+    if (!FloatingClimateEnergy<double>(grid, bin_mech, in.climate, in.spectrum, omega, in.dynamics,
+                                       pontoon_drag, &energy_wh, &error, fatigue_of)) {
+      return fail(cost::Termination::kNumericalFailure, error);
     }
     out->aep_wh = energy_wh;
 

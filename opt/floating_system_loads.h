@@ -48,20 +48,15 @@
 #include "hydro/database/floating_system.h"
 #include "hydro/dynamics/dynamics_options.h"
 #include "hydro/dynamics/flap_array.h"
+#include "hydro/dynamics/floating_platform.h"
 #include "hydro/dynamics/hydro_coefficients.h"
 #include "hydro/dynamics/natural_periods.h"
 #include "hydro/mesh/floating_platform.h"
 #include "hydro/waves/environment.h"
 #include "hydro/waves/spectrum.h"
+#include "opt/floating_sea_response.h"
 
 namespace flapfarm::opt {
-
-// One irregular sea state of the site's climate.
-struct SeaStateBin {
-  double hs_m = 0.0;         // [m] significant wave height
-  double te_s = 0.0;         // [s] energy period
-  double probability = 0.0;  // [-] fraction of the year
-};
 
 struct FloatingSystemLoadsInputs {
   hydro::FloatingPlatformGeometry geometry;  // separation_m and flap_count of this design
@@ -150,6 +145,75 @@ struct FloatingSystemLoadsSummary {
 hydro::HydroCoefficients FloatingCoefficientsAt(const hydro::FloatingSystemModel& model,
                                                 const hydro::FloatingSystemDatabase& database,
                                                 int w, int h);
+
+// The same map for the rows that depend on the transform only: the flap force rows with
+// `transform` in place of model.transform (e.g. its d-derivative, FloatingTransformRate), the
+// other fields as FloatingCoefficientsAt.
+hydro::HydroCoefficients FloatingCoefficientsAt(const hydro::FloatingSystemModel& model,
+                                                const Eigen::MatrixXd& transform,
+                                                const hydro::FloatingSystemDatabase& database,
+                                                int w, int h);
+
+// d(model.transform)/d(separation): the hinge modes' translation e_y x (origin - hinge) moves with
+// the hinges (FloatingPlatformGeometry::HingeX, linear in d); the platform's columns are constant.
+Eigen::MatrixXd FloatingTransformRate(const hydro::FloatingSystemModel& model);
+
+// The system model's coefficients on the database's grid at heading 0, as T. lift(v, dv) makes a
+// T of a value and its derivative in the separation (double: v). `d_database` (nullable): the
+// database's d-derivative (FloatingSystemSurrogate::At); the flap force rows then also carry the
+// transform's own rate (FloatingTransformRate), since bodies' rows * transform^T moves with both.
+template <typename T, typename Lift>
+std::vector<hydro::SystemCoefficients<T>> FloatingSystemGrid(
+    const hydro::FloatingSystemModel& model, const hydro::FloatingSystemDatabase& database,
+    const hydro::FloatingSystemDatabase* d_database, const Lift& lift) {
+  std::vector<hydro::SystemCoefficients<T>> grid;
+  const Eigen::MatrixXd rate =
+      d_database != nullptr ? FloatingTransformRate(model) : Eigen::MatrixXd();
+  auto matrix = [&](const Eigen::MatrixXd& v, const Eigen::MatrixXd& dv) {
+    hydro::DenseMatrix<T> out(static_cast<int>(v.rows()), static_cast<int>(v.cols()));
+    for (int i = 0; i < out.rows; ++i)
+      for (int j = 0; j < out.cols; ++j) out(i, j) = lift(v(i, j), dv.size() ? dv(i, j) : 0.0);
+    return out;
+  };
+  auto vector = [&](const Eigen::VectorXcd& v, const Eigen::VectorXcd& dv) {
+    std::vector<hydro::Complex<T>> out(v.size());
+    for (int i = 0; i < v.size(); ++i) {
+      const std::complex<double> d = dv.size() ? dv(i) : std::complex<double>(0.0);
+      out[i] = {lift(v(i).real(), d.real()), lift(v(i).imag(), d.imag())};
+    }
+    return out;
+  };
+  for (int w = 0; w < static_cast<int>(database.hydro.omegas.size()); ++w) {
+    const hydro::HydroCoefficients c = FloatingCoefficientsAt(model, database, w, 0);
+    hydro::HydroCoefficients dc;
+    if (d_database != nullptr) {
+      dc = FloatingCoefficientsAt(model, *d_database, w, 0);
+      const hydro::HydroCoefficients moved = FloatingCoefficientsAt(model, rate, database, w, 0);
+      dc.added_mass_force += moved.added_mass_force;
+      dc.radiation_damping_force += moved.radiation_damping_force;
+      dc.excitation_force += moved.excitation_force;
+    }
+    hydro::SystemCoefficients<T> s;
+    s.omega = c.omega;
+    s.added_mass = matrix(c.added_mass, dc.added_mass);
+    s.radiation_damping = matrix(c.radiation_damping, dc.radiation_damping);
+    s.excitation = vector(c.excitation, dc.excitation);
+    s.added_mass_force = matrix(c.added_mass_force, dc.added_mass_force);
+    s.radiation_damping_force = matrix(c.radiation_damping_force, dc.radiation_damping_force);
+    s.excitation_force = vector(c.excitation_force, dc.excitation_force);
+    grid.push_back(std::move(s));
+  }
+  return grid;
+}
+
+// The mechanics' inputs of the system at `statics` (floating_statics.h): the flaps' restoring
+// replaced by the statics' hinge diagonal, the platform's mass properties, hinge positions and
+// restoring blocks, and `mooring_stiffness` (6 x 6). Returns false with *error when the platform
+// is inconsistent with the array (FloatingPlatform::IsValid).
+bool FloatingMechanicsInputs(const hydro::FloatingPlatformGeometry& geometry,
+                             const hydro::FloatingSystemStatics& statics,
+                             const Eigen::MatrixXd& mooring_stiffness, hydro::FlapArray* array,
+                             hydro::FloatingPlatform* platform, std::string* error);
 
 // The whole bridge (see the file comment). `database` must hold the heading 0 (the design
 // heading, waves along +x) at index 0 and a uniform omega grid of >= 3 frequencies (the slow

@@ -6,6 +6,7 @@
 // waves, and the bridge (opt::EvaluateFloatingSystem) on it gives the held-out design's AEP,
 // design tension and steel mass.
 
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,8 +14,10 @@
 
 #include "base/error.h"
 #include "hydro/dynamics/flap_properties.h"
+#include "opt/floating_sea_response.h"
 #include "opt/floating_surrogate.h"
 #include "opt/floating_system_loads.h"
+#include "opt/jet_traits.h"
 
 namespace flapfarm::opt {
 namespace {
@@ -41,6 +44,18 @@ constexpr double kMaxOutputError = 0.01;
 // piecewise constant, so the error is rounding over the step (values ~1e7, step 1e-3 m).
 constexpr double kStep = 1e-3;                // [m]
 constexpr double kMaxDerivativeError = 1e-6;  // relative to the block's largest derivative
+// The Jet gradient test: fixed points converged far below the differences' resolution; the
+// difference steps (d: 1 cm, the spline's third derivative is constant between knots, so the
+// central difference's truncation error is ~1e-9 relative; PTO: 1e3 of ~1e7 N m s/rad); the Jet
+// and the double evaluation are the same code, so their values agree to rounding.
+constexpr double kTightFixedPoint = 1e-13;
+constexpr double kStepSeparation = 1e-2;  // [m]
+constexpr double kExactValue = 1e-12;
+// Measured: d 2.4e-6 (the difference's truncation through the response), PTO <= 7e-9.
+constexpr double kMaxGradientError = 1e-5;  // relative
+// A derivative whose magnitude is below this fraction of energy / x is compared absolutely there
+// (the PTO stiffness of a flap near its optimum).
+constexpr double kGradientFloor = 1e-3;
 
 FloatingSystemLoadsInputs Inputs(double d) {
   FloatingSystemLoadsInputs in;
@@ -186,6 +201,106 @@ TEST(FloatingSurrogate, TheBridgeOnItGivesTheHeldOutDesign) {
   EXPECT_LT(aep, kMaxOutputError);
   EXPECT_LT(tension, kMaxOutputError);
   EXPECT_LT(steel, kMaxOutputError);
+}
+
+TEST(FloatingSurrogate, TransformRateIsTheTransformsChangeWithSeparation) {
+  const Fixture& f = Get();
+  const FloatingSystemLoadsInputs in = Inputs(50.0);
+  const hydro::FloatingSystemModel at_50 =
+      hydro::BuildFloatingSystemModel(hydro::MakeFloatingSystem(in.geometry, in.flap_geometry));
+  const Eigen::MatrixXd rate = FloatingTransformRate(f.held_out.model);
+  // The transform is affine in d (hinges at x_i = (i - (N - 1) / 2) d): exact up to rounding.
+  EXPECT_LT((at_50.transform - f.held_out.model.transform - (50.0 - kHeldOut) * rate)
+                .cwiseAbs()
+                .maxCoeff(),
+            kAtKnots * at_50.transform.cwiseAbs().maxCoeff());
+  EXPECT_GT(rate.cwiseAbs().maxCoeff(), 0.0);
+}
+
+// The climate energy of the floating system (FloatingClimateEnergy, the bridge's AEP) on Jets:
+// its derivatives in d (through the surrogate's coefficients and the force rows' transform), the
+// PTO damping and the PTO stiffness of each flap against central differences of the same function
+// in double. The platform's statics, mooring stiffness, hinge positions and pontoon length are
+// held at d = 45 m in both (the partial derivative at a frozen fixed point; the bridge's steel and
+// mooring fixed points are not differentiated here).
+TEST(FloatingSurrogate, ClimateEnergyJetGradientMatchesCentralDifferences) {
+  using J = ceres::Jet<double, 5>;  // d, b_front, b_back, k_front, k_back
+  const Fixture& f = Get();
+  FloatingSystemLoadsInputs in = Inputs(kHeldOut);
+  in.dynamics.drag_tolerance = kTightFixedPoint;
+  in.dynamics.max_drag_iterations = 2000;
+  hydro::FloatingSystemDatabase db0;
+  f.surrogate.At(kHeldOut, &db0);
+  FloatingSystemLoads e;
+  ASSERT_EQ(EvaluateFloatingSystem(f.held_out.mesh, f.held_out.model, db0, in, &e).termination,
+            cost::Termination::kConverged);
+  hydro::FlapArray array = in.array;
+  hydro::FloatingPlatform platform;
+  std::string error;
+  ASSERT_TRUE(FloatingMechanicsInputs(in.geometry, e.statics, e.mooring.linearisation.stiffness,
+                                      &array, &platform, &error))
+      << error;
+  PontoonDrag drag;
+  drag.length_m = in.geometry.PontoonLength();
+  drag.width_m = in.geometry.pontoon_width_m;
+  drag.drag_coefficient = in.pontoon_drag_coefficient;
+  drag.tolerance = kTightFixedPoint;
+  const Eigen::MatrixXd rate = FloatingTransformRate(f.held_out.model);
+  const double x0[5] = {kHeldOut, 8e6, 1.2e7, 2e6, -1e6};
+  const double step[5] = {kStepSeparation, 1e3, 1e3, 1e3, 1e3};
+
+  auto energy_double = [&](const double* x) {
+    hydro::FloatingSystemDatabase db;
+    f.surrogate.At(x[0], &db);
+    hydro::FloatingSystemModel model = f.held_out.model;
+    model.transform += (x[0] - kHeldOut) * rate;
+    const auto grid =
+        FloatingSystemGrid<double>(model, db, nullptr, [](double v, double) { return v; });
+    hydro::SystemMechanics<double> mech =
+        hydro::FloatingPlatformMechanics<double>(array, platform, in.environment);
+    for (int i = 0; i < 2; ++i) {
+      mech.pto_damping[i] = x[1 + i];
+      mech.pto_stiffness[i] = x[3 + i];
+    }
+    double energy = 0.0;
+    std::string why;
+    EXPECT_TRUE(FloatingClimateEnergy<double>(grid, mech, in.climate, in.spectrum, db.hydro.omegas,
+                                              in.dynamics, drag, &energy, &why))
+        << why;
+    return energy;
+  };
+
+  hydro::FloatingSystemDatabase db, d_db;
+  f.surrogate.At(kHeldOut, &db, &d_db);
+  const auto grid = FloatingSystemGrid<J>(f.held_out.model, db, &d_db, [](double v, double dv) {
+    J j(v);
+    j.v[0] = dv;
+    return j;
+  });
+  hydro::SystemMechanics<J> mech =
+      hydro::FloatingPlatformMechanics<J>(array, platform, in.environment);
+  for (int i = 0; i < 2; ++i) {
+    mech.pto_damping[i] = J(x0[1 + i], 1 + i);
+    mech.pto_stiffness[i] = J(x0[3 + i], 3 + i);
+  }
+  J energy;
+  ASSERT_TRUE(FloatingClimateEnergy<J>(grid, mech, in.climate, in.spectrum, db.hydro.omegas,
+                                       in.dynamics, drag, &energy, &error))
+      << error;
+  EXPECT_NEAR(energy.a, energy_double(x0), kExactValue * energy.a);
+  for (int k = 0; k < 5; ++k) {
+    double xp[5], xm[5];
+    std::copy(x0, x0 + 5, xp);
+    std::copy(x0, x0 + 5, xm);
+    xp[k] += step[k];
+    xm[k] -= step[k];
+    const double fd = (energy_double(xp) - energy_double(xm)) / (2.0 * step[k]);
+    std::printf("d energy / d x_%d: jet %.10g, central difference %.10g Wh per unit\n", k,
+                energy.v[k], fd);
+    // Relative to the derivative, floored at kGradientFloor of energy / x.
+    const double scale = std::max(std::abs(fd), kGradientFloor * energy.a / std::abs(x0[k]));
+    EXPECT_NEAR(energy.v[k], fd, kMaxGradientError * scale) << "variable " << k;
+  }
 }
 
 TEST(FloatingSurrogate, RefusesWhatItCannotModel) {
