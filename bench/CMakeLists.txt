@@ -10,3 +10,8 @@ add_executable(bench_sweep bench_sweep.cc)
 flapfarm_target_defaults(bench_sweep)
 target_link_libraries(bench_sweep PRIVATE flapfarm::hydro)
 target_compile_definitions(bench_bem PRIVATE FLAPFARM_TEST_DATA_DIR="${FLAPFARM_TEST_DATA_DIR}")
+
+add_executable(bench_floating bench_floating.cc)
+flapfarm_target_defaults(bench_floating)
+target_link_libraries(bench_floating PRIVATE flapfarm::opt benchmark::benchmark)
+target_compile_definitions(bench_floating PRIVATE FLAPFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -220,7 +220,9 @@ TEST(FloatingSurrogate, TransformRateIsTheTransformsChangeWithSeparation) {
 // The climate energy of the floating system (FloatingClimateEnergy, the bridge's AEP) on Jets:
 // its derivatives in d (through the surrogate's coefficients and the force rows' transform), the
 // PTO damping and the PTO stiffness of each flap against central differences of the same function
-// in double. The platform's statics, mooring stiffness, hinge positions and pontoon length are
+// in double; the Jets differentiate the flaps' and the pontoon's drag fixed points by the
+// implicit-function theorem (opt/floating_sea_response.h), the differences re-solve them. The
+// platform's statics, mooring stiffness, hinge positions and pontoon length are
 // held at d = 45 m in both (the partial derivative at a frozen fixed point; the bridge's steel and
 // mooring fixed points are not differentiated here).
 TEST(FloatingSurrogate, ClimateEnergyJetGradientMatchesCentralDifferences) {
