@@ -5,8 +5,23 @@
 // 5): from the coupled BEM database of the platform and its N flaps (hydro/database/
 // floating_system.h) to the statics, the coupled response in irregular seas, the mooring loads and
 // the floating platform's steel mass. One library function, so the platform_mooring study and
-// (later, with Jets) the optimiser evaluate the same model. Double only for now; every stage it
-// calls is already written on the scalar type except the statics and the natural periods.
+// (later, with Jets) the optimiser evaluate the same model.
+//
+// Derivatives (issue 12, in progress). On the scalar type so far: the coefficients of a database
+// and their d-derivative (FloatingSystemGrid, from opt/floating_surrogate.h), the mechanics
+// (hydro::FloatingPlatformMechanics), the sea-state response with both drag fixed points (exact by
+// the implicit-function theorem) and the climate energy (opt/floating_sea_response.h): their Jet
+// gradient in d and per-flap PTO damping and stiffness matches central differences (validation
+// test FloatingSurrogate.ClimateEnergyJetGradientMatchesCentralDifferences) with the statics, the
+// steel and the mooring stiffness held. Not yet differentiated, so the bridge's total derivative
+// is not available: the statics' dependence on d (mesh hydrostatics, ballast; FloatingPlatform's
+// hinge positions and the pontoon's length), the steel fixed point (cost::SizeFloatingPlatform
+// has a mass gradient, not one per component as SteelMassProperties needs), the mooring at the
+// mean offset (cost::AnalyseCoupledMooring's design-tension gradient takes its mean state by
+// central differences), the mean drift (hydro/bem/mean_drift.h, double) and the heading (the
+// floating database holds heading 0 only). Measured at d = 45 m on the coarse validation setting:
+// the held-statics dAEP/db_pto,front is 0.2 % from the bridge's total (central differences with
+// the fixed points converged to 1e-12), dAEP/dd 13 % (12.39 against 10.98 MWh per m).
 //
 // What EvaluateFloatingSystem does, for one design (one separation, one PTO):
 //   1. statics (hydro/bem/floating_statics.h): ballast so that weight = buoyancy, the (6 + N)^2
