@@ -246,6 +246,34 @@ Eigen::MatrixXd FloatingTransformRate(const hydro::FloatingSystemModel& model) {
   return rate;
 }
 
+hydro::DriftQuadraticForm DriftQuadraticFormRate(const hydro::KochinFunctions& kochin,
+                                                 const hydro::KochinFunctions& d_kochin, int h,
+                                                 const hydro::Environment& env) {
+  const double size =
+      std::max(kochin.radiation.cwiseAbs().maxCoeff(), kochin.diffraction.cwiseAbs().maxCoeff());
+  const double rate = std::max(d_kochin.radiation.cwiseAbs().maxCoeff(),
+                               d_kochin.diffraction.cwiseAbs().maxCoeff());
+  hydro::DriftQuadraticForm out;
+  const int nv = static_cast<int>(kochin.radiation.cols()) + 1;
+  if (!(rate > 0.0)) {
+    out.qx = out.qy = Eigen::MatrixXcd::Zero(nv, nv);
+    return out;
+  }
+  const double s = size > 0.0 ? size / rate : 1.0;
+  auto moved = [&](double sign) {
+    hydro::KochinFunctions k = kochin;
+    k.radiation += sign * s * d_kochin.radiation;
+    k.diffraction += sign * s * d_kochin.diffraction;
+    k.radiation_forward += sign * s * d_kochin.radiation_forward;
+    k.diffraction_forward += sign * s * d_kochin.diffraction_forward;
+    return hydro::MeanDriftQuadraticForm(k, h, env);
+  };
+  const hydro::DriftQuadraticForm plus = moved(1.0), minus = moved(-1.0);
+  out.qx = (plus.qx - minus.qx) / (2.0 * s);
+  out.qy = (plus.qy - minus.qy) / (2.0 * s);
+  return out;
+}
+
 bool FloatingMechanicsInputs(const hydro::FloatingPlatformGeometry& g,
                              const hydro::FloatingSystemStatics& statics,
                              const Eigen::MatrixXd& mooring_stiffness, hydro::FlapArray* array,

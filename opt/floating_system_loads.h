@@ -10,15 +10,16 @@
 // Derivatives (issue 12, in progress). On the scalar type so far: the coefficients of a database
 // and their d-derivative (FloatingSystemGrid, from opt/floating_surrogate.h), the mechanics
 // (hydro::FloatingPlatformMechanics), the sea-state response with both drag fixed points (exact by
-// the implicit-function theorem) and the climate energy (opt/floating_sea_response.h): their Jet
-// gradient in d and per-flap PTO damping and stiffness matches central differences (validation
-// test FloatingSurrogate.ClimateEnergyJetGradientMatchesCentralDifferences) with the statics, the
-// steel and the mooring stiffness held. Not yet differentiated, so the bridge's total derivative
-// is not available: the statics' dependence on d (mesh hydrostatics, ballast; FloatingPlatform's
-// hinge positions and the pontoon's length), the steel fixed point (cost::SizeFloatingPlatform
-// has a mass gradient, not one per component as SteelMassProperties needs), the mooring at the
-// mean offset (cost::AnalyseCoupledMooring's design-tension gradient takes its mean state by
-// central differences), the mean drift (hydro/bem/mean_drift.h, double) and the heading (the
+// the implicit-function theorem) and the climate energy (opt/floating_sea_response.h), and the
+// storm's drift coefficients (SurgeDriftCoefficient on the drift form, its d-derivative by
+// DriftQuadraticFormRate): their Jet gradients in d and per-flap PTO damping and stiffness match
+// central differences (validation tests FloatingSurrogate.ClimateEnergyJetGradient... and
+// .StormDriftJetGradient...) with the statics, the steel and the mooring stiffness held. Not yet
+// differentiated, so the bridge's total derivative is not available: the statics' dependence on d
+// (mesh hydrostatics, ballast; FloatingPlatform's hinge positions and the pontoon's length), the
+// steel fixed point (cost::SizeFloatingPlatform has a mass gradient, not one per component as
+// SteelMassProperties needs), the mooring at the mean offset (cost::AnalyseCoupledMooring's
+// design-tension gradient takes its mean state by central differences) and the heading (the
 // floating database holds heading 0 only). Measured at d = 45 m on the coarse validation setting:
 // the held-statics dAEP/db_pto,front is 0.2 % from the bridge's total (central differences with
 // the fixed points converged to 1e-12), dAEP/dd 13 % (12.39 against 10.98 MWh per m).
@@ -60,6 +61,7 @@
 #include "cost/line_tension.h"
 #include "cost/mooring_system.h"
 #include "hydro/bem/floating_statics.h"
+#include "hydro/bem/mean_drift.h"
 #include "hydro/database/floating_system.h"
 #include "hydro/dynamics/dynamics_options.h"
 #include "hydro/dynamics/flap_array.h"
@@ -219,6 +221,40 @@ std::vector<hydro::SystemCoefficients<T>> FloatingSystemGrid(
     grid.push_back(std::move(s));
   }
   return grid;
+}
+
+// d/dd of the drift form (hydro/bem/mean_drift.h) at heading index h, from the Kochin functions
+// and their d-derivative `d_kochin` (FloatingSystemSurrogate::At). The form is a polynomial of
+// degree 2 in the Kochin functions, so the central difference over kochin +- s d_kochin is its
+// derivative exactly up to rounding, for any s (s = |G| / |dG|, the rounding's best).
+hydro::DriftQuadraticForm DriftQuadraticFormRate(const hydro::KochinFunctions& kochin,
+                                                 const hydro::KochinFunctions& d_kochin, int h,
+                                                 const hydro::Environment& environment);
+
+// A complex matrix and its d-derivative (empty: 0) as T through lift(v, dv), as FloatingSystemGrid.
+template <typename T, typename Lift>
+hydro::DenseMatrix<hydro::Complex<T>> LiftComplexMatrix(const Eigen::MatrixXcd& v,
+                                                        const Eigen::MatrixXcd& dv,
+                                                        const Lift& lift) {
+  hydro::DenseMatrix<hydro::Complex<T>> out(static_cast<int>(v.rows()), static_cast<int>(v.cols()));
+  for (int i = 0; i < out.rows; ++i) {
+    for (int j = 0; j < out.cols; ++j) {
+      const std::complex<double> d = dv.size() ? dv(i, j) : std::complex<double>(0.0);
+      out(i, j) = {lift(v(i, j).real(), d.real()), lift(v(i, j).imag(), d.imag())};
+    }
+  }
+  return out;
+}
+
+// The surge drift coefficient D_x [N/m^2] of a system-order solution (hinges first, as the system
+// model) on the drift form `qx` (database order: platform first): the bridge's storm drift.
+template <typename T>
+T SurgeDriftCoefficient(const hydro::DenseMatrix<hydro::Complex<T>>& qx,
+                        const hydro::SystemSolution<T>& s, int flap_count) {
+  const int m = flap_count + 6;
+  std::vector<hydro::Complex<T>> xi(m);
+  for (int a = 0; a < m; ++a) xi[a < flap_count ? 6 + a : a - flap_count] = s.amplitude[a];
+  return hydro::DriftQuadraticValue(qx, xi);
 }
 
 // The mechanics' inputs of the system at `statics` (floating_statics.h): the flaps' restoring

@@ -9,7 +9,7 @@
 namespace flapfarm::hydro {
 namespace {
 
-using Complex = std::complex<double>;
+using StdComplex = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kFineGridPoints = 2000;
 
@@ -22,9 +22,9 @@ DriftQuadraticForm MeanDriftQuadraticForm(const KochinFunctions& kochin, int hea
   const int count = static_cast<int>(kochin.angles.size());
   const double omega = kochin.omega, k = kochin.wave_number, g = env.g_m_s2;
   const double n = GroupToPhaseVelocityRatio(k, env.depth_m);
-  const Complex c0(0.0, -omega / g), i_omega(0.0, omega);
+  const StdComplex c0(0.0, -omega / g), i_omega(0.0, omega);
   // F(theta) = a(theta) v, a = c0 (G_D, i omega G_1, ..., i omega G_M).
-  auto row = [&](const Complex& gd, const Eigen::RowVectorXcd& gr) {
+  auto row = [&](const StdComplex& gd, const Eigen::RowVectorXcd& gr) {
     Eigen::RowVectorXcd a(nm + 1);
     a(0) = c0 * gd;
     a.tail(nm) = c0 * i_omega * gr;
@@ -43,7 +43,7 @@ DriftQuadraticForm MeanDriftQuadraticForm(const KochinFunctions& kochin, int hea
       row(kochin.diffraction_forward(heading), kochin.radiation_forward.row(heading));
   // Re{conj(a_beta v) e^{i pi/4}} = Re{v^H p v}, p = conj(a_beta)^T e^{i pi/4} e_0^T (v_0 = 1).
   Eigen::MatrixXcd p = Eigen::MatrixXcd::Zero(nm + 1, nm + 1);
-  p.col(0) = ab.adjoint() * std::exp(Complex(0.0, 0.25 * kPi));
+  p.col(0) = ab.adjoint() * std::exp(StdComplex(0.0, 0.25 * kPi));
   const Eigen::MatrixXcd p_sym = 0.5 * (p + p.adjoint());
   const double scale = -env.rho_kg_m3 * g * n / (2.0 * k);
   const double cross = 2.0 * std::sqrt(2.0 * kPi);
@@ -58,10 +58,15 @@ Eigen::Vector2d MeanDriftForce(const KochinFunctions& kochin, int heading,
   const int nm = static_cast<int>(kochin.radiation.cols());
   FLAPFARM_CHECK(xi.size() == 0 || xi.size() == nm);
   const DriftQuadraticForm q = MeanDriftQuadraticForm(kochin, heading, env);
-  Eigen::VectorXcd v = Eigen::VectorXcd::Zero(nm + 1);
-  v(0) = 1.0;
-  if (xi.size() == nm) v.tail(nm) = xi;
-  return Eigen::Vector2d((v.adjoint() * q.qx * v)(0).real(), (v.adjoint() * q.qy * v)(0).real());
+  std::vector<hydro::Complex<double>> x(xi.size());
+  for (int j = 0; j < xi.size(); ++j) x[j] = {xi(j).real(), xi(j).imag()};
+  auto dense = [](const Eigen::MatrixXcd& m) {
+    DenseMatrix<hydro::Complex<double>> out(static_cast<int>(m.rows()), static_cast<int>(m.cols()));
+    for (int i = 0; i < out.rows; ++i)
+      for (int j = 0; j < out.cols; ++j) out(i, j) = {m(i, j).real(), m(i, j).imag()};
+    return out;
+  };
+  return Eigen::Vector2d(DriftQuadraticValue(dense(q.qx), x), DriftQuadraticValue(dense(q.qy), x));
 }
 
 IrregularDriftSummary IrregularMeanDrift(const std::vector<double>& omegas,

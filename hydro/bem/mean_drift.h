@@ -23,7 +23,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "base/check.h"
 #include "hydro/bem/kochin.h"
+#include "hydro/dynamics/complex_dense.h"
 #include "hydro/waves/environment.h"
 #include "hydro/waves/spectrum.h"
 
@@ -38,6 +40,24 @@ struct DriftQuadraticForm {
 // The quadratic form at heading index `heading` of `kochin` (its M radiation modes).
 DriftQuadraticForm MeanDriftQuadraticForm(const KochinFunctions& kochin, int heading,
                                           const Environment& environment);
+
+// v^H q v [N/m^2] for v = (1, xi_1, ..., xi_M), q one of a DriftQuadraticForm's (M + 1)^2
+// matrices, on any scalar type T (hydro/dynamics/complex_dense.h): the drift of a templated
+// response model; MeanDriftForce below is its double instance. xi empty: bodies held fixed.
+template <typename T>
+T DriftQuadraticValue(const DenseMatrix<Complex<T>>& q, const std::vector<Complex<T>>& xi) {
+  const int nv = q.rows;
+  FLAPFARM_CHECK(q.cols == nv && (xi.empty() || static_cast<int>(xi.size()) == nv - 1));
+  auto v = [&](int i) { return i == 0 ? Complex<T>{T(1.0), T(0.0)} : xi[i - 1]; };
+  const int used = xi.empty() ? 1 : nv;
+  T total(0.0);
+  for (int i = 0; i < used; ++i) {
+    Complex<T> row;  // (q v)_i
+    for (int j = 0; j < used; ++j) row += q(i, j) * v(j);
+    total += (Conj(v(i)) * row).re;
+  }
+  return total;
+}
 
 // The mean drift force per unit wave amplitude squared (D_x, D_y) [N/m^2] for the motions `xi`
 // (M complex amplitudes per unit wave amplitude, or empty for bodies held fixed).

@@ -305,6 +305,112 @@ TEST(FloatingSurrogate, ClimateEnergyJetGradientMatchesCentralDifferences) {
   }
 }
 
+// The storm's mean drift force 2 sum_k w_k S_k D_k (trapezoidal, the drift coefficients D_k of the
+// coupled motions on the drift form, hydro/bem/mean_drift.h) on Jets: its derivatives in d (the
+// form's through the Kochin functions' d-derivative, DriftQuadraticFormRate; the motions'
+// through the coefficients) and in the PTO against central differences of the same function in
+// double, the statics held as in the test above.
+TEST(FloatingSurrogate, StormDriftJetGradientMatchesCentralDifferences) {
+  using J = ceres::Jet<double, 5>;  // d, b_front, b_back, k_front, k_back
+  const Fixture& f = Get();
+  FloatingSystemLoadsInputs in = Inputs(kHeldOut);
+  in.dynamics.drag_tolerance = kTightFixedPoint;
+  in.dynamics.max_drag_iterations = 2000;
+  hydro::FloatingSystemDatabase db0;
+  f.surrogate.At(kHeldOut, &db0);
+  FloatingSystemLoads e;
+  ASSERT_EQ(EvaluateFloatingSystem(f.held_out.mesh, f.held_out.model, db0, in, &e).termination,
+            cost::Termination::kConverged);
+  hydro::FlapArray array = in.array;
+  hydro::FloatingPlatform platform;
+  std::string error;
+  ASSERT_TRUE(FloatingMechanicsInputs(in.geometry, e.statics, e.mooring.linearisation.stiffness,
+                                      &array, &platform, &error))
+      << error;
+  PontoonDrag drag;
+  drag.length_m = in.geometry.PontoonLength();
+  drag.width_m = in.geometry.pontoon_width_m;
+  drag.drag_coefficient = in.pontoon_drag_coefficient;
+  drag.tolerance = kTightFixedPoint;
+  const hydro::WaveSpectrum storm =
+      hydro::WaveSpectrum::FromEnergyPeriod(in.spectrum, in.storm_hs_m, in.storm_te_s);
+  const Eigen::MatrixXd rate = FloatingTransformRate(f.held_out.model);
+  const std::vector<double>& omega = db0.hydro.omegas;
+  const std::vector<double> weight = hydro::TrapezoidWeights(omega);
+  const double x0[5] = {kHeldOut, 8e6, 1.2e7, 2e6, -1e6};
+  const double step[5] = {kStepSeparation, 1e3, 1e3, 1e3, 1e3};
+
+  auto force = [&](const auto& grid, const auto& mech, const auto& forms) {
+    using T = std::decay_t<decltype(mech.pto_damping[0])>;
+    const FloatingSeaResponse<T> r =
+        RespondInSea(grid, mech, storm, omega, in.dynamics, drag, weight);
+    EXPECT_NE(r.summary.termination, hydro::DynamicsTermination::kNumericalFailure);
+    T total(0.0);
+    for (size_t w = 0; w < omega.size(); ++w) {
+      total +=
+          (2.0 * weight[w] * r.density[w]) * SurgeDriftCoefficient(forms[w], r.solutions[w], 2);
+    }
+    return total;
+  };
+  auto force_double = [&](const double* x) {
+    hydro::FloatingSystemDatabase db;
+    f.surrogate.At(x[0], &db);
+    hydro::FloatingSystemModel model = f.held_out.model;
+    model.transform += (x[0] - kHeldOut) * rate;
+    const auto grid =
+        FloatingSystemGrid<double>(model, db, nullptr, [](double v, double) { return v; });
+    hydro::SystemMechanics<double> mech =
+        hydro::FloatingPlatformMechanics<double>(array, platform, in.environment);
+    for (int i = 0; i < 2; ++i) {
+      mech.pto_damping[i] = x[1 + i];
+      mech.pto_stiffness[i] = x[3 + i];
+    }
+    std::vector<hydro::DenseMatrix<hydro::Complex<double>>> forms;
+    for (size_t w = 0; w < omega.size(); ++w) {
+      forms.push_back(LiftComplexMatrix<double>(
+          hydro::MeanDriftQuadraticForm(db.kochin[w], 0, in.environment).qx, Eigen::MatrixXcd(),
+          [](double v, double) { return v; }));
+    }
+    return force(grid, mech, forms);
+  };
+
+  hydro::FloatingSystemDatabase db, d_db;
+  f.surrogate.At(kHeldOut, &db, &d_db);
+  const auto lift = [](double v, double dv) {
+    J j(v);
+    j.v[0] = dv;
+    return j;
+  };
+  const auto grid = FloatingSystemGrid<J>(f.held_out.model, db, &d_db, lift);
+  hydro::SystemMechanics<J> mech =
+      hydro::FloatingPlatformMechanics<J>(array, platform, in.environment);
+  for (int i = 0; i < 2; ++i) {
+    mech.pto_damping[i] = J(x0[1 + i], 1 + i);
+    mech.pto_stiffness[i] = J(x0[3 + i], 3 + i);
+  }
+  std::vector<hydro::DenseMatrix<hydro::Complex<J>>> forms;
+  for (size_t w = 0; w < omega.size(); ++w) {
+    forms.push_back(LiftComplexMatrix<J>(
+        hydro::MeanDriftQuadraticForm(db.kochin[w], 0, in.environment).qx,
+        DriftQuadraticFormRate(db.kochin[w], d_db.kochin[w], 0, in.environment).qx, lift));
+  }
+  const J mean = force(grid, mech, forms);
+  EXPECT_NEAR(mean.a, force_double(x0), kExactValue * std::abs(mean.a));
+  EXPECT_GT(mean.a, 0.0);  // the drift pushes along the waves
+  for (int k = 0; k < 5; ++k) {
+    double xp[5], xm[5];
+    std::copy(x0, x0 + 5, xp);
+    std::copy(x0, x0 + 5, xm);
+    xp[k] += step[k];
+    xm[k] -= step[k];
+    const double fd = (force_double(xp) - force_double(xm)) / (2.0 * step[k]);
+    std::printf("d drift / d x_%d: jet %.10g, central difference %.10g N per unit\n", k, mean.v[k],
+                fd);
+    const double scale = std::max(std::abs(fd), kGradientFloor * mean.a / std::abs(x0[k]));
+    EXPECT_NEAR(mean.v[k], fd, kMaxGradientError * scale) << "variable " << k;
+  }
+}
+
 TEST(FloatingSurrogate, RefusesWhatItCannotModel) {
   const Fixture& f = Get();
   hydro::FloatingSystemDatabase db;
