@@ -131,29 +131,6 @@ hydro::MassProperties SteelMassProperties(const hydro::FloatingPlatformGeometry&
   return out;
 }
 
-// The spread with one fairlead per line on the column of the line's quadrant.
-cost::MooringSpreadOptions ColumnFairleads(const hydro::FloatingPlatformGeometry& g,
-                                           const cost::MooringSpreadOptions& spread,
-                                           std::vector<int>* column_of_line) {
-  cost::MooringSpreadOptions s = spread;
-  s.fairlead_x_m.clear();
-  s.fairlead_y_m.clear();
-  column_of_line->clear();
-  for (double a : spread.azimuths_rad) {
-    const double cx = std::cos(a), cy = std::sin(a);
-    if (std::abs(cx) < 1e-6 || std::abs(cy) < 1e-6) {
-      throw InputError("", 0, "mooring_spread.azimuths_rad",
-                       "a floating platform has its fairleads on its four columns: every line's "
-                       "azimuth must point into a quadrant (not along an axis), got " +
-                           std::to_string(a) + " rad");
-    }
-    s.fairlead_x_m.push_back(cx > 0 ? g.ColumnX() : -g.ColumnX());
-    s.fairlead_y_m.push_back(cy > 0 ? g.column_y_m : -g.column_y_m);
-    column_of_line->push_back((cx > 0 ? 2 : 0) + (cy > 0 ? 1 : 0));
-  }
-  return s;
-}
-
 // The six hinge-load components of flap i per unit wave amplitude (cost::HingeLoadComponent
 // order) at the point of the pontoon's axis under the hinge: the hinge force, and the moment of
 // the PTO's reaction on the platform plus the lever of the horizontal force.
@@ -274,6 +251,28 @@ hydro::DriftQuadraticForm DriftQuadraticFormRate(const hydro::KochinFunctions& k
   return out;
 }
 
+cost::MooringSpreadOptions ColumnFairleads(const hydro::FloatingPlatformGeometry& g,
+                                           const cost::MooringSpreadOptions& spread,
+                                           std::vector<int>* column_of_line) {
+  cost::MooringSpreadOptions s = spread;
+  s.fairlead_x_m.clear();
+  s.fairlead_y_m.clear();
+  column_of_line->clear();
+  for (double a : spread.azimuths_rad) {
+    const double cx = std::cos(a), cy = std::sin(a);
+    if (std::abs(cx) < 1e-6 || std::abs(cy) < 1e-6) {
+      throw InputError("", 0, "mooring_spread.azimuths_rad",
+                       "a floating platform has its fairleads on its four columns: every line's "
+                       "azimuth must point into a quadrant (not along an axis), got " +
+                           std::to_string(a) + " rad");
+    }
+    s.fairlead_x_m.push_back(cx > 0 ? g.ColumnX() : -g.ColumnX());
+    s.fairlead_y_m.push_back(cy > 0 ? g.column_y_m : -g.column_y_m);
+    column_of_line->push_back((cx > 0 ? 2 : 0) + (cy > 0 ? 1 : 0));
+  }
+  return s;
+}
+
 bool FloatingMechanicsInputs(const hydro::FloatingPlatformGeometry& g,
                              const hydro::FloatingSystemStatics& statics,
                              const Eigen::MatrixXd& mooring_stiffness, hydro::FlapArray* array,
@@ -371,6 +370,8 @@ FloatingSystemLoadsSummary EvaluateFloatingSystem(const hydro::FloatingSystemMes
         hydro::ToSystemCoefficients<double>(FloatingCoefficientsAt(model, database, w, 0)));
   }
   const std::vector<double> weight = hydro::TrapezoidWeights(omega);
+  const auto drift_forms =
+      SurgeDriftForms<double>(database, nullptr, 0, env, [](double v, double) { return v; });
 
   // Flap volumes (static hinge loads) and the platform parts' fixed data.
   std::vector<double> flap_volume(n);
@@ -449,25 +450,9 @@ FloatingSystemLoadsSummary EvaluateFloatingSystem(const hydro::FloatingSystemMes
     if (sr.summary.termination == hydro::DynamicsTermination::kNumericalFailure) {
       return fail(cost::Termination::kNumericalFailure, "storm response: " + sr.summary.message);
     }
-    cost::CoupledMooringCase mc;
-    mc.omega_rad_s = omega;
-    mc.wave_spectrum_m2_s_per_rad = storm_density;
-    mc.heading_rad = 0.0;
-    mc.surge_mass_kg = out->statics.mass(0, 0) + database.hydro.added_mass[0](0, 0);
-    for (int w = 0; w < nw; ++w) {
-      const hydro::SystemSolution<double>& s = sr.solutions[w];
-      Eigen::VectorXcd xi(m);
-      for (int a = 0; a < m; ++a) xi(DatabaseIndex(a, n)) = ToStd(s.amplitude[a]);
-      mc.drift_coefficient_n_per_m2.push_back(
-          hydro::MeanDriftForce(database.kochin[w], 0, xi, env).x());
-      std::array<double, 6> re{}, im{};
-      for (int k = 0; k < 6; ++k) {
-        re[k] = s.amplitude[n + k].re;
-        im[k] = s.amplitude[n + k].im;
-      }
-      mc.rao_re.push_back(re);
-      mc.rao_im.push_back(im);
-    }
+    const cost::CoupledMooringCase mc =
+        StormMooringCase<double>(omega, storm_density, sr.solutions, drift_forms,
+                                 out->statics.mass(0, 0) + database.hydro.added_mass[0](0, 0), n);
     storm_case = mc;
     cost::CoupledMooringResult mooring;
     const cost::MooringSummary ms =

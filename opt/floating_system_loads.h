@@ -12,9 +12,11 @@
 // (hydro::FloatingPlatformMechanics), the sea-state response with both drag fixed points (exact by
 // the implicit-function theorem) and the climate energy (opt/floating_sea_response.h), and the
 // storm's drift coefficients (SurgeDriftCoefficient on the drift form, its d-derivative by
-// DriftQuadraticFormRate): their Jet gradients in d and per-flap PTO damping and stiffness match
-// central differences (validation tests FloatingSurrogate.ClimateEnergyJetGradient... and
-// .StormDriftJetGradient...) with the statics, the steel and the mooring stiffness held. Not yet
+// DriftQuadraticFormRate) and the worst line's design tension (DesignTension, the chain rule
+// through cost's tension gradient): their Jet gradients in d and per-flap PTO damping and
+// stiffness match central differences (validation tests FloatingSurrogate.ClimateEnergyJet...,
+// .StormDriftJet... and .StormDesignTensionJet...) with the statics, the steel and the mooring
+// stiffness of the response held. Not yet
 // differentiated, so the bridge's total derivative is not available: the statics' dependence on d
 // (mesh hydrostatics, ballast; FloatingPlatform's hinge positions and the pontoon's length), the
 // steel fixed point (cost::SizeFloatingPlatform has a mass gradient, not one per component as
@@ -256,6 +258,85 @@ T SurgeDriftCoefficient(const hydro::DenseMatrix<hydro::Complex<T>>& qx,
   for (int a = 0; a < m; ++a) xi[a < flap_count ? 6 + a : a - flap_count] = s.amplitude[a];
   return hydro::DriftQuadraticValue(qx, xi);
 }
+
+// The drift forms (qx, database order) of every frequency of `database` at heading index h, as T;
+// with `d_database` (nullable) their d-derivative (DriftQuadraticFormRate).
+template <typename T, typename Lift>
+std::vector<hydro::DenseMatrix<hydro::Complex<T>>> SurgeDriftForms(
+    const hydro::FloatingSystemDatabase& database, const hydro::FloatingSystemDatabase* d_database,
+    int h, const hydro::Environment& environment, const Lift& lift) {
+  std::vector<hydro::DenseMatrix<hydro::Complex<T>>> forms;
+  for (size_t w = 0; w < database.kochin.size(); ++w) {
+    const Eigen::MatrixXcd q = hydro::MeanDriftQuadraticForm(database.kochin[w], h, environment).qx;
+    const Eigen::MatrixXcd dq =
+        d_database != nullptr
+            ? DriftQuadraticFormRate(database.kochin[w], d_database->kochin[w], h, environment).qx
+            : Eigen::MatrixXcd();
+    forms.push_back(LiftComplexMatrix<T>(q, dq, lift));
+  }
+  return forms;
+}
+
+// The design storm's load case of the mooring (cost/line_tension.h) from the storm response
+// `solutions` (system order) on `density`, heading 0: the platform's RAOs, the surge drift
+// coefficients on `forms` (SurgeDriftForms) and the surge mass, at their values; *drift
+// (optional) gets the drift coefficients as T.
+template <typename T>
+cost::CoupledMooringCase StormMooringCase(
+    const std::vector<double>& omega, const std::vector<double>& density,
+    const std::vector<hydro::SystemSolution<T>>& solutions,
+    const std::vector<hydro::DenseMatrix<hydro::Complex<T>>>& forms, const T& surge_mass_kg,
+    int flap_count, std::vector<T>* drift = nullptr) {
+  cost::CoupledMooringCase mc;
+  mc.omega_rad_s = omega;
+  mc.wave_spectrum_m2_s_per_rad = density;
+  mc.heading_rad = 0.0;
+  mc.surge_mass_kg = hydro::ValueOf(surge_mass_kg);
+  if (drift != nullptr) drift->clear();
+  for (size_t w = 0; w < omega.size(); ++w) {
+    const T d = SurgeDriftCoefficient(forms[w], solutions[w], flap_count);
+    if (drift != nullptr) drift->push_back(d);
+    mc.drift_coefficient_n_per_m2.push_back(hydro::ValueOf(d));
+    std::array<double, 6> re{}, im{};
+    for (int k = 0; k < 6; ++k) {
+      re[k] = hydro::ValueOf(solutions[w].amplitude[flap_count + k].re);
+      im[k] = hydro::ValueOf(solutions[w].amplitude[flap_count + k].im);
+    }
+    mc.rao_re.push_back(re);
+    mc.rao_im.push_back(im);
+  }
+  return mc;
+}
+
+// The worst line's design tension [N] as a Jet T (ceres::Jet: value .a, derivative .v): the value
+// of `mooring` (cost::AnalyseCoupledMooring on the load case at the values of `solutions`, `drift`
+// and the surge mass) and its derivative by the chain rule through mooring.gradient (the design
+// tension's gradient with respect to the RAOs, the drift coefficients and the surge mass; the
+// spectrum and the drag area do not move with a design). The gradient's own mean-state part is
+// cost's (central differences of the equilibrium, cost/line_tension.h).
+template <typename T>
+T DesignTension(const cost::CoupledMooringResult& mooring,
+                const std::vector<hydro::SystemSolution<T>>& solutions, const std::vector<T>& drift,
+                const T& surge_mass_kg, int flap_count) {
+  const cost::CoupledMooringGradient& g = mooring.gradient;
+  T t(mooring.design_tension_n);
+  t.v = g.surge_mass_kg * surge_mass_kg.v;
+  for (size_t w = 0; w < solutions.size(); ++w) {
+    t.v += g.drift_coefficient[w] * drift[w].v;
+    for (int k = 0; k < 6; ++k) {
+      t.v += g.rao_re[w][k] * solutions[w].amplitude[flap_count + k].re.v +
+             g.rao_im[w][k] * solutions[w].amplitude[flap_count + k].im.v;
+    }
+  }
+  return t;
+}
+
+// The spread of `spread` with one fairlead per line on the column of its quadrant (at the
+// columns' axes, spread.fairlead_depth_m below the surface); *column_of_line: the column of each
+// line (cost::FairleadLoad's order). Throws InputError for an azimuth along an axis.
+cost::MooringSpreadOptions ColumnFairleads(const hydro::FloatingPlatformGeometry& geometry,
+                                           const cost::MooringSpreadOptions& spread,
+                                           std::vector<int>* column_of_line);
 
 // The mechanics' inputs of the system at `statics` (floating_statics.h): the flaps' restoring
 // replaced by the statics' hinge diagonal, the platform's mass properties, hinge positions and

@@ -56,6 +56,10 @@ constexpr double kMaxGradientError = 1e-5;  // relative
 // A derivative whose magnitude is below this fraction of energy / x is compared absolutely there
 // (the PTO stiffness of a flap near its optimum).
 constexpr double kGradientFloor = 1e-3;
+// The design tension's gradient takes the mean state's part by cost's central differences of the
+// equilibrium at F (1 +- 1e-4) (cost/line_tension.h), so it is not exact to rounding: measured
+// 2.4e-6 (d) and <= 1.2e-6 (PTO) relative; the bound leaves a factor ~40.
+constexpr double kMaxTensionGradientError = 1e-4;
 
 FloatingSystemLoadsInputs Inputs(double d) {
   FloatingSystemLoadsInputs in;
@@ -408,6 +412,112 @@ TEST(FloatingSurrogate, StormDriftJetGradientMatchesCentralDifferences) {
                 fd);
     const double scale = std::max(std::abs(fd), kGradientFloor * mean.a / std::abs(x0[k]));
     EXPECT_NEAR(mean.v[k], fd, kMaxGradientError * scale) << "variable " << k;
+  }
+}
+
+// The worst line's design tension in the storm (cost::AnalyseCoupledMooring on the storm response,
+// drift and surge mass) on Jets (DesignTension: the chain rule through the tension's own
+// gradient) in d and the PTO against central differences of the same pipeline in double, the
+// statics and the mooring stiffness in the response held as above.
+TEST(FloatingSurrogate, StormDesignTensionJetGradientMatchesCentralDifferences) {
+  using J = ceres::Jet<double, 5>;  // d, b_front, b_back, k_front, k_back
+  const Fixture& f = Get();
+  FloatingSystemLoadsInputs in = Inputs(kHeldOut);
+  in.dynamics.drag_tolerance = kTightFixedPoint;
+  in.dynamics.max_drag_iterations = 2000;
+  hydro::FloatingSystemDatabase db0;
+  f.surrogate.At(kHeldOut, &db0);
+  FloatingSystemLoads e;
+  ASSERT_EQ(EvaluateFloatingSystem(f.held_out.mesh, f.held_out.model, db0, in, &e).termination,
+            cost::Termination::kConverged);
+  hydro::FlapArray array = in.array;
+  hydro::FloatingPlatform platform;
+  std::string error;
+  ASSERT_TRUE(FloatingMechanicsInputs(in.geometry, e.statics, e.mooring.linearisation.stiffness,
+                                      &array, &platform, &error))
+      << error;
+  PontoonDrag drag;
+  drag.length_m = in.geometry.PontoonLength();
+  drag.width_m = in.geometry.pontoon_width_m;
+  drag.drag_coefficient = in.pontoon_drag_coefficient;
+  drag.tolerance = kTightFixedPoint;
+  std::vector<int> column_of_line;
+  const cost::MooringSystem moorings =
+      cost::BuildMooringSpread(ColumnFairleads(in.geometry, in.spread, &column_of_line), in.line);
+  const hydro::WaveSpectrum storm =
+      hydro::WaveSpectrum::FromEnergyPeriod(in.spectrum, in.storm_hs_m, in.storm_te_s);
+  const Eigen::MatrixXd rate = FloatingTransformRate(f.held_out.model);
+  const std::vector<double>& omega = db0.hydro.omegas;
+  const std::vector<double> weight = hydro::TrapezoidWeights(omega);
+  const double structure_surge_mass = e.statics.mass(0, 0);
+  const double x0[5] = {kHeldOut, 8e6, 1.2e7, 2e6, -1e6};
+  const double step[5] = {kStepSeparation, 1e3, 1e3, 1e3, 1e3};
+
+  auto analyse = [&](const auto& solutions, const auto& forms, const auto& surge_mass,
+                     std::vector<std::decay_t<decltype(surge_mass)>>* drift,
+                     cost::CoupledMooringResult* result) {
+    const cost::CoupledMooringCase mc =
+        StormMooringCase(omega, storm.Density(omega), solutions, forms, surge_mass, 2, drift);
+    const cost::MooringSummary s =
+        cost::AnalyseCoupledMooring(moorings, mc, in.mooring, in.catenary, result);
+    EXPECT_EQ(s.termination, cost::Termination::kConverged) << s.message;
+  };
+  auto tension_double = [&](const double* x) {
+    hydro::FloatingSystemDatabase db;
+    f.surrogate.At(x[0], &db);
+    hydro::FloatingSystemModel model = f.held_out.model;
+    model.transform += (x[0] - kHeldOut) * rate;
+    const auto plain = [](double v, double) { return v; };
+    const auto grid = FloatingSystemGrid<double>(model, db, nullptr, plain);
+    hydro::SystemMechanics<double> mech =
+        hydro::FloatingPlatformMechanics<double>(array, platform, in.environment);
+    for (int i = 0; i < 2; ++i) {
+      mech.pto_damping[i] = x[1 + i];
+      mech.pto_stiffness[i] = x[3 + i];
+    }
+    const FloatingSeaResponse<double> r =
+        RespondInSea(grid, mech, storm, omega, in.dynamics, drag, weight);
+    cost::CoupledMooringResult result;
+    analyse(r.solutions, SurgeDriftForms<double>(db, nullptr, 0, in.environment, plain),
+            structure_surge_mass + db.hydro.added_mass[0](0, 0), nullptr, &result);
+    return result.design_tension_n;
+  };
+
+  hydro::FloatingSystemDatabase db, d_db;
+  f.surrogate.At(kHeldOut, &db, &d_db);
+  const auto lift = [](double v, double dv) {
+    J j(v);
+    j.v[0] = dv;
+    return j;
+  };
+  const auto grid = FloatingSystemGrid<J>(f.held_out.model, db, &d_db, lift);
+  hydro::SystemMechanics<J> mech =
+      hydro::FloatingPlatformMechanics<J>(array, platform, in.environment);
+  for (int i = 0; i < 2; ++i) {
+    mech.pto_damping[i] = J(x0[1 + i], 1 + i);
+    mech.pto_stiffness[i] = J(x0[3 + i], 3 + i);
+  }
+  const FloatingSeaResponse<J> r =
+      RespondInSea(grid, mech, storm, omega, in.dynamics, drag, weight);
+  const J surge_mass =
+      lift(structure_surge_mass + db.hydro.added_mass[0](0, 0), d_db.hydro.added_mass[0](0, 0));
+  std::vector<J> drift;
+  cost::CoupledMooringResult result;
+  analyse(r.solutions, SurgeDriftForms<J>(db, &d_db, 0, in.environment, lift), surge_mass, &drift,
+          &result);
+  const J tension = DesignTension(result, r.solutions, drift, surge_mass, 2);
+  EXPECT_NEAR(tension.a, tension_double(x0), kExactValue * tension.a);
+  for (int k = 0; k < 5; ++k) {
+    double xp[5], xm[5];
+    std::copy(x0, x0 + 5, xp);
+    std::copy(x0, x0 + 5, xm);
+    xp[k] += step[k];
+    xm[k] -= step[k];
+    const double fd = (tension_double(xp) - tension_double(xm)) / (2.0 * step[k]);
+    std::printf("d tension / d x_%d: jet %.10g, central difference %.10g N per unit\n", k,
+                tension.v[k], fd);
+    const double scale = std::max(std::abs(fd), kGradientFloor * tension.a / std::abs(x0[k]));
+    EXPECT_NEAR(tension.v[k], fd, kMaxTensionGradientError * scale) << "variable " << k;
   }
 }
 
