@@ -14,8 +14,8 @@
 // storm's drift coefficients (SurgeDriftCoefficient on the drift form, its d-derivative by
 // DriftQuadraticFormRate) and the worst line's design tension (DesignTension, the chain rule
 // through cost's tension gradient): their Jet gradients in d and per-flap PTO damping and
-// stiffness match central differences (validation tests FloatingSurrogate.ClimateEnergyJet...,
-// .StormDriftJet... and .StormDesignTensionJet...) with the statics, the steel and the mooring
+// stiffness match central differences (validation test FloatingSurrogate.JetGradientsOfEnergy
+// DriftAndDesignTensionMatchCentralDifferences) with the statics, the steel and the mooring
 // stiffness of the response held. Not yet
 // differentiated, so the bridge's total derivative is not available: the statics' dependence on d
 // (mesh hydrostatics, ballast; FloatingPlatform's hinge positions and the pontoon's length), the

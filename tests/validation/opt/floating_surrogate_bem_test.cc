@@ -51,7 +51,8 @@ constexpr double kMaxDerivativeError = 1e-6;  // relative to the block's largest
 constexpr double kTightFixedPoint = 1e-13;
 constexpr double kStepSeparation = 1e-2;  // [m]
 constexpr double kExactValue = 1e-12;
-// Measured: d 2.4e-6 (the difference's truncation through the response), PTO <= 7e-9.
+// Measured: energy d 2.4e-6 (the difference's truncation through the response), PTO <= 7e-9;
+// drift d 4e-8, PTO <= 3e-9.
 constexpr double kMaxGradientError = 1e-5;  // relative
 // A derivative whose magnitude is below this fraction of energy / x is compared absolutely there
 // (the PTO stiffness of a flap near its optimum).
@@ -208,219 +209,32 @@ TEST(FloatingSurrogate, TheBridgeOnItGivesTheHeldOutDesign) {
 }
 
 TEST(FloatingSurrogate, TransformRateIsTheTransformsChangeWithSeparation) {
-  const Fixture& f = Get();
-  const FloatingSystemLoadsInputs in = Inputs(50.0);
-  const hydro::FloatingSystemModel at_50 =
-      hydro::BuildFloatingSystemModel(hydro::MakeFloatingSystem(in.geometry, in.flap_geometry));
-  const Eigen::MatrixXd rate = FloatingTransformRate(f.held_out.model);
+  auto model_at = [](double d) {
+    const FloatingSystemLoadsInputs in = Inputs(d);
+    return hydro::BuildFloatingSystemModel(
+        hydro::MakeFloatingSystem(in.geometry, in.flap_geometry));
+  };
+  const hydro::FloatingSystemModel at_45 = model_at(kHeldOut), at_50 = model_at(50.0);
+  const Eigen::MatrixXd rate = FloatingTransformRate(at_45);
   // The transform is affine in d (hinges at x_i = (i - (N - 1) / 2) d): exact up to rounding.
-  EXPECT_LT((at_50.transform - f.held_out.model.transform - (50.0 - kHeldOut) * rate)
-                .cwiseAbs()
-                .maxCoeff(),
+  EXPECT_LT((at_50.transform - at_45.transform - (50.0 - kHeldOut) * rate).cwiseAbs().maxCoeff(),
             kAtKnots * at_50.transform.cwiseAbs().maxCoeff());
   EXPECT_GT(rate.cwiseAbs().maxCoeff(), 0.0);
 }
 
-// The climate energy of the floating system (FloatingClimateEnergy, the bridge's AEP) on Jets:
-// its derivatives in d (through the surrogate's coefficients and the force rows' transform), the
-// PTO damping and the PTO stiffness of each flap against central differences of the same function
-// in double; the Jets differentiate the flaps' and the pontoon's drag fixed points by the
-// implicit-function theorem (opt/floating_sea_response.h), the differences re-solve them. The
-// platform's statics, mooring stiffness, hinge positions and pontoon length are
-// held at d = 45 m in both (the partial derivative at a frozen fixed point; the bridge's steel and
-// mooring fixed points are not differentiated here).
-TEST(FloatingSurrogate, ClimateEnergyJetGradientMatchesCentralDifferences) {
-  using J = ceres::Jet<double, 5>;  // d, b_front, b_back, k_front, k_back
-  const Fixture& f = Get();
-  FloatingSystemLoadsInputs in = Inputs(kHeldOut);
-  in.dynamics.drag_tolerance = kTightFixedPoint;
-  in.dynamics.max_drag_iterations = 2000;
-  hydro::FloatingSystemDatabase db0;
-  f.surrogate.At(kHeldOut, &db0);
-  FloatingSystemLoads e;
-  ASSERT_EQ(EvaluateFloatingSystem(f.held_out.mesh, f.held_out.model, db0, in, &e).termination,
-            cost::Termination::kConverged);
-  hydro::FlapArray array = in.array;
-  hydro::FloatingPlatform platform;
-  std::string error;
-  ASSERT_TRUE(FloatingMechanicsInputs(in.geometry, e.statics, e.mooring.linearisation.stiffness,
-                                      &array, &platform, &error))
-      << error;
-  PontoonDrag drag;
-  drag.length_m = in.geometry.PontoonLength();
-  drag.width_m = in.geometry.pontoon_width_m;
-  drag.drag_coefficient = in.pontoon_drag_coefficient;
-  drag.tolerance = kTightFixedPoint;
-  const Eigen::MatrixXd rate = FloatingTransformRate(f.held_out.model);
-  const double x0[5] = {kHeldOut, 8e6, 1.2e7, 2e6, -1e6};
-  const double step[5] = {kStepSeparation, 1e3, 1e3, 1e3, 1e3};
-
-  auto energy_double = [&](const double* x) {
-    hydro::FloatingSystemDatabase db;
-    f.surrogate.At(x[0], &db);
-    hydro::FloatingSystemModel model = f.held_out.model;
-    model.transform += (x[0] - kHeldOut) * rate;
-    const auto grid =
-        FloatingSystemGrid<double>(model, db, nullptr, [](double v, double) { return v; });
-    hydro::SystemMechanics<double> mech =
-        hydro::FloatingPlatformMechanics<double>(array, platform, in.environment);
-    for (int i = 0; i < 2; ++i) {
-      mech.pto_damping[i] = x[1 + i];
-      mech.pto_stiffness[i] = x[3 + i];
-    }
-    double energy = 0.0;
-    std::string why;
-    EXPECT_TRUE(FloatingClimateEnergy<double>(grid, mech, in.climate, in.spectrum, db.hydro.omegas,
-                                              in.dynamics, drag, &energy, &why))
-        << why;
-    return energy;
-  };
-
-  hydro::FloatingSystemDatabase db, d_db;
-  f.surrogate.At(kHeldOut, &db, &d_db);
-  const auto grid = FloatingSystemGrid<J>(f.held_out.model, db, &d_db, [](double v, double dv) {
-    J j(v);
-    j.v[0] = dv;
-    return j;
-  });
-  hydro::SystemMechanics<J> mech =
-      hydro::FloatingPlatformMechanics<J>(array, platform, in.environment);
-  for (int i = 0; i < 2; ++i) {
-    mech.pto_damping[i] = J(x0[1 + i], 1 + i);
-    mech.pto_stiffness[i] = J(x0[3 + i], 3 + i);
-  }
-  J energy;
-  ASSERT_TRUE(FloatingClimateEnergy<J>(grid, mech, in.climate, in.spectrum, db.hydro.omegas,
-                                       in.dynamics, drag, &energy, &error))
-      << error;
-  EXPECT_NEAR(energy.a, energy_double(x0), kExactValue * energy.a);
-  for (int k = 0; k < 5; ++k) {
-    double xp[5], xm[5];
-    std::copy(x0, x0 + 5, xp);
-    std::copy(x0, x0 + 5, xm);
-    xp[k] += step[k];
-    xm[k] -= step[k];
-    const double fd = (energy_double(xp) - energy_double(xm)) / (2.0 * step[k]);
-    std::printf("d energy / d x_%d: jet %.10g, central difference %.10g Wh per unit\n", k,
-                energy.v[k], fd);
-    // Relative to the derivative, floored at kGradientFloor of energy / x.
-    const double scale = std::max(std::abs(fd), kGradientFloor * energy.a / std::abs(x0[k]));
-    EXPECT_NEAR(energy.v[k], fd, kMaxGradientError * scale) << "variable " << k;
-  }
-}
-
-// The storm's mean drift force 2 sum_k w_k S_k D_k (trapezoidal, the drift coefficients D_k of the
-// coupled motions on the drift form, hydro/bem/mean_drift.h) on Jets: its derivatives in d (the
-// form's through the Kochin functions' d-derivative, DriftQuadraticFormRate; the motions'
-// through the coefficients) and in the PTO against central differences of the same function in
-// double, the statics held as in the test above.
-TEST(FloatingSurrogate, StormDriftJetGradientMatchesCentralDifferences) {
-  using J = ceres::Jet<double, 5>;  // d, b_front, b_back, k_front, k_back
-  const Fixture& f = Get();
-  FloatingSystemLoadsInputs in = Inputs(kHeldOut);
-  in.dynamics.drag_tolerance = kTightFixedPoint;
-  in.dynamics.max_drag_iterations = 2000;
-  hydro::FloatingSystemDatabase db0;
-  f.surrogate.At(kHeldOut, &db0);
-  FloatingSystemLoads e;
-  ASSERT_EQ(EvaluateFloatingSystem(f.held_out.mesh, f.held_out.model, db0, in, &e).termination,
-            cost::Termination::kConverged);
-  hydro::FlapArray array = in.array;
-  hydro::FloatingPlatform platform;
-  std::string error;
-  ASSERT_TRUE(FloatingMechanicsInputs(in.geometry, e.statics, e.mooring.linearisation.stiffness,
-                                      &array, &platform, &error))
-      << error;
-  PontoonDrag drag;
-  drag.length_m = in.geometry.PontoonLength();
-  drag.width_m = in.geometry.pontoon_width_m;
-  drag.drag_coefficient = in.pontoon_drag_coefficient;
-  drag.tolerance = kTightFixedPoint;
-  const hydro::WaveSpectrum storm =
-      hydro::WaveSpectrum::FromEnergyPeriod(in.spectrum, in.storm_hs_m, in.storm_te_s);
-  const Eigen::MatrixXd rate = FloatingTransformRate(f.held_out.model);
-  const std::vector<double>& omega = db0.hydro.omegas;
-  const std::vector<double> weight = hydro::TrapezoidWeights(omega);
-  const double x0[5] = {kHeldOut, 8e6, 1.2e7, 2e6, -1e6};
-  const double step[5] = {kStepSeparation, 1e3, 1e3, 1e3, 1e3};
-
-  auto force = [&](const auto& grid, const auto& mech, const auto& forms) {
-    using T = std::decay_t<decltype(mech.pto_damping[0])>;
-    const FloatingSeaResponse<T> r =
-        RespondInSea(grid, mech, storm, omega, in.dynamics, drag, weight);
-    EXPECT_NE(r.summary.termination, hydro::DynamicsTermination::kNumericalFailure);
-    T total(0.0);
-    for (size_t w = 0; w < omega.size(); ++w) {
-      total +=
-          (2.0 * weight[w] * r.density[w]) * SurgeDriftCoefficient(forms[w], r.solutions[w], 2);
-    }
-    return total;
-  };
-  auto force_double = [&](const double* x) {
-    hydro::FloatingSystemDatabase db;
-    f.surrogate.At(x[0], &db);
-    hydro::FloatingSystemModel model = f.held_out.model;
-    model.transform += (x[0] - kHeldOut) * rate;
-    const auto grid =
-        FloatingSystemGrid<double>(model, db, nullptr, [](double v, double) { return v; });
-    hydro::SystemMechanics<double> mech =
-        hydro::FloatingPlatformMechanics<double>(array, platform, in.environment);
-    for (int i = 0; i < 2; ++i) {
-      mech.pto_damping[i] = x[1 + i];
-      mech.pto_stiffness[i] = x[3 + i];
-    }
-    std::vector<hydro::DenseMatrix<hydro::Complex<double>>> forms;
-    for (size_t w = 0; w < omega.size(); ++w) {
-      forms.push_back(LiftComplexMatrix<double>(
-          hydro::MeanDriftQuadraticForm(db.kochin[w], 0, in.environment).qx, Eigen::MatrixXcd(),
-          [](double v, double) { return v; }));
-    }
-    return force(grid, mech, forms);
-  };
-
-  hydro::FloatingSystemDatabase db, d_db;
-  f.surrogate.At(kHeldOut, &db, &d_db);
-  const auto lift = [](double v, double dv) {
-    J j(v);
-    j.v[0] = dv;
-    return j;
-  };
-  const auto grid = FloatingSystemGrid<J>(f.held_out.model, db, &d_db, lift);
-  hydro::SystemMechanics<J> mech =
-      hydro::FloatingPlatformMechanics<J>(array, platform, in.environment);
-  for (int i = 0; i < 2; ++i) {
-    mech.pto_damping[i] = J(x0[1 + i], 1 + i);
-    mech.pto_stiffness[i] = J(x0[3 + i], 3 + i);
-  }
-  std::vector<hydro::DenseMatrix<hydro::Complex<J>>> forms;
-  for (size_t w = 0; w < omega.size(); ++w) {
-    forms.push_back(LiftComplexMatrix<J>(
-        hydro::MeanDriftQuadraticForm(db.kochin[w], 0, in.environment).qx,
-        DriftQuadraticFormRate(db.kochin[w], d_db.kochin[w], 0, in.environment).qx, lift));
-  }
-  const J mean = force(grid, mech, forms);
-  EXPECT_NEAR(mean.a, force_double(x0), kExactValue * std::abs(mean.a));
-  EXPECT_GT(mean.a, 0.0);  // the drift pushes along the waves
-  for (int k = 0; k < 5; ++k) {
-    double xp[5], xm[5];
-    std::copy(x0, x0 + 5, xp);
-    std::copy(x0, x0 + 5, xm);
-    xp[k] += step[k];
-    xm[k] -= step[k];
-    const double fd = (force_double(xp) - force_double(xm)) / (2.0 * step[k]);
-    std::printf("d drift / d x_%d: jet %.10g, central difference %.10g N per unit\n", k, mean.v[k],
-                fd);
-    const double scale = std::max(std::abs(fd), kGradientFloor * mean.a / std::abs(x0[k]));
-    EXPECT_NEAR(mean.v[k], fd, kMaxGradientError * scale) << "variable " << k;
-  }
-}
-
-// The worst line's design tension in the storm (cost::AnalyseCoupledMooring on the storm response,
-// drift and surge mass) on Jets (DesignTension: the chain rule through the tension's own
-// gradient) in d and the PTO against central differences of the same pipeline in double, the
-// statics and the mooring stiffness in the response held as above.
-TEST(FloatingSurrogate, StormDesignTensionJetGradientMatchesCentralDifferences) {
-  using J = ceres::Jet<double, 5>;  // d, b_front, b_back, k_front, k_back
+// The bridge's pieces on Jets of (d, b_front, b_back, k_front, k_back) against central differences
+// of the same functions in double: the climate energy (FloatingClimateEnergy, the bridge's AEP),
+// the storm's mean drift force 2 sum_k w_k S_k D_k (the drift coefficients of the coupled motions
+// on the drift form, whose d-derivative is DriftQuadraticFormRate) and the worst line's design
+// tension in the storm (cost::AnalyseCoupledMooring; on Jets DesignTension, the chain rule through
+// the tension's own gradient). d enters through the surrogate's coefficients, the force rows'
+// transform and the Kochin functions; the Jets differentiate the flaps' and the pontoon's drag
+// fixed points by the implicit-function theorem (opt/floating_sea_response.h), the differences
+// re-solve them. The platform's statics, the mooring stiffness in the response, the hinge
+// positions and the pontoon length are held at d = 45 m in both (the partial derivative at a
+// frozen outer fixed point; the bridge's steel and mooring fixed points are not differentiated).
+TEST(FloatingSurrogate, JetGradientsOfEnergyDriftAndDesignTensionMatchCentralDifferences) {
+  using J = ceres::Jet<double, 5>;
   const Fixture& f = Get();
   FloatingSystemLoadsInputs in = Inputs(kHeldOut);
   in.dynamics.drag_tolerance = kTightFixedPoint;
@@ -453,71 +267,85 @@ TEST(FloatingSurrogate, StormDesignTensionJetGradientMatchesCentralDifferences) 
   const double x0[5] = {kHeldOut, 8e6, 1.2e7, 2e6, -1e6};
   const double step[5] = {kStepSeparation, 1e3, 1e3, 1e3, 1e3};
 
-  auto analyse = [&](const auto& solutions, const auto& forms, const auto& surge_mass,
-                     std::vector<std::decay_t<decltype(surge_mass)>>* drift,
-                     cost::CoupledMooringResult* result) {
-    const cost::CoupledMooringCase mc =
-        StormMooringCase(omega, storm.Density(omega), solutions, forms, surge_mass, 2, drift);
-    const cost::MooringSummary s =
-        cost::AnalyseCoupledMooring(moorings, mc, in.mooring, in.catenary, result);
-    EXPECT_EQ(s.termination, cost::Termination::kConverged) << s.message;
-  };
-  auto tension_double = [&](const double* x) {
-    hydro::FloatingSystemDatabase db;
-    f.surrogate.At(x[0], &db);
-    hydro::FloatingSystemModel model = f.held_out.model;
-    model.transform += (x[0] - kHeldOut) * rate;
-    const auto plain = [](double v, double) { return v; };
-    const auto grid = FloatingSystemGrid<double>(model, db, nullptr, plain);
-    hydro::SystemMechanics<double> mech =
-        hydro::FloatingPlatformMechanics<double>(array, platform, in.environment);
+  // (energy [Wh], mean drift force [N], design tension [N]) on the coefficients `db` (and d_db:
+  // their d-derivative, null in double) with the model's transform `model`.
+  auto pieces = [&](const auto& x, const hydro::FloatingSystemModel& model,
+                    const hydro::FloatingSystemDatabase& db,
+                    const hydro::FloatingSystemDatabase* d_db, const auto& lift) {
+    using T = std::decay_t<decltype(x[0])>;
+    const auto grid = FloatingSystemGrid<T>(model, db, d_db, lift);
+    hydro::SystemMechanics<T> mech =
+        hydro::FloatingPlatformMechanics<T>(array, platform, in.environment);
     for (int i = 0; i < 2; ++i) {
       mech.pto_damping[i] = x[1 + i];
       mech.pto_stiffness[i] = x[3 + i];
     }
-    const FloatingSeaResponse<double> r =
+    std::array<T, 3> out;
+    std::string why;
+    EXPECT_TRUE(FloatingClimateEnergy<T>(grid, mech, in.climate, in.spectrum, omega, in.dynamics,
+                                         drag, &out[0], &why))
+        << why;
+    const FloatingSeaResponse<T> r =
         RespondInSea(grid, mech, storm, omega, in.dynamics, drag, weight);
+    EXPECT_NE(r.summary.termination, hydro::DynamicsTermination::kNumericalFailure);
+    const T surge_mass = lift(structure_surge_mass + db.hydro.added_mass[0](0, 0),
+                              d_db != nullptr ? d_db->hydro.added_mass[0](0, 0) : 0.0);
+    std::vector<T> drift;
+    const cost::CoupledMooringCase mc = StormMooringCase(
+        omega, r.density, r.solutions, SurgeDriftForms<T>(db, d_db, 0, in.environment, lift),
+        surge_mass, 2, &drift);
+    out[1] = T(0.0);
+    for (size_t w = 0; w < omega.size(); ++w) out[1] += (2.0 * weight[w] * r.density[w]) * drift[w];
     cost::CoupledMooringResult result;
-    analyse(r.solutions, SurgeDriftForms<double>(db, nullptr, 0, in.environment, plain),
-            structure_surge_mass + db.hydro.added_mass[0](0, 0), nullptr, &result);
-    return result.design_tension_n;
+    const cost::MooringSummary s =
+        cost::AnalyseCoupledMooring(moorings, mc, in.mooring, in.catenary, &result);
+    EXPECT_EQ(s.termination, cost::Termination::kConverged) << s.message;
+    if constexpr (std::is_same_v<T, double>) {
+      out[2] = result.design_tension_n;
+    } else {
+      out[2] = DesignTension(result, r.solutions, drift, surge_mass, 2);
+    }
+    return out;
+  };
+  auto in_double = [&](const double* x) {
+    hydro::FloatingSystemDatabase db;
+    f.surrogate.At(x[0], &db);
+    hydro::FloatingSystemModel model = f.held_out.model;
+    model.transform += (x[0] - kHeldOut) * rate;
+    return pieces(x, model, db, nullptr, [](double v, double) { return v; });
   };
 
   hydro::FloatingSystemDatabase db, d_db;
   f.surrogate.At(kHeldOut, &db, &d_db);
-  const auto lift = [](double v, double dv) {
+  J xj[5];
+  for (int k = 0; k < 5; ++k) xj[k] = J(x0[k], k);
+  const std::array<J, 3> jets = pieces(xj, f.held_out.model, db, &d_db, [](double v, double dv) {
     J j(v);
     j.v[0] = dv;
     return j;
-  };
-  const auto grid = FloatingSystemGrid<J>(f.held_out.model, db, &d_db, lift);
-  hydro::SystemMechanics<J> mech =
-      hydro::FloatingPlatformMechanics<J>(array, platform, in.environment);
-  for (int i = 0; i < 2; ++i) {
-    mech.pto_damping[i] = J(x0[1 + i], 1 + i);
-    mech.pto_stiffness[i] = J(x0[3 + i], 3 + i);
+  });
+  const std::array<double, 3> values = in_double(x0);
+  const char* names[3] = {"energy [Wh]", "drift [N]", "design tension [N]"};
+  const double tolerance[3] = {kMaxGradientError, kMaxGradientError, kMaxTensionGradientError};
+  for (int q = 0; q < 3; ++q) {
+    EXPECT_NEAR(jets[q].a, values[q], kExactValue * std::abs(values[q])) << names[q];
   }
-  const FloatingSeaResponse<J> r =
-      RespondInSea(grid, mech, storm, omega, in.dynamics, drag, weight);
-  const J surge_mass =
-      lift(structure_surge_mass + db.hydro.added_mass[0](0, 0), d_db.hydro.added_mass[0](0, 0));
-  std::vector<J> drift;
-  cost::CoupledMooringResult result;
-  analyse(r.solutions, SurgeDriftForms<J>(db, &d_db, 0, in.environment, lift), surge_mass, &drift,
-          &result);
-  const J tension = DesignTension(result, r.solutions, drift, surge_mass, 2);
-  EXPECT_NEAR(tension.a, tension_double(x0), kExactValue * tension.a);
+  EXPECT_GT(values[1], 0.0);  // the drift pushes along the waves
   for (int k = 0; k < 5; ++k) {
     double xp[5], xm[5];
     std::copy(x0, x0 + 5, xp);
     std::copy(x0, x0 + 5, xm);
     xp[k] += step[k];
     xm[k] -= step[k];
-    const double fd = (tension_double(xp) - tension_double(xm)) / (2.0 * step[k]);
-    std::printf("d tension / d x_%d: jet %.10g, central difference %.10g N per unit\n", k,
-                tension.v[k], fd);
-    const double scale = std::max(std::abs(fd), kGradientFloor * tension.a / std::abs(x0[k]));
-    EXPECT_NEAR(tension.v[k], fd, kMaxTensionGradientError * scale) << "variable " << k;
+    const std::array<double, 3> p = in_double(xp), m = in_double(xm);
+    for (int q = 0; q < 3; ++q) {
+      const double fd = (p[q] - m[q]) / (2.0 * step[k]);
+      std::printf("d %s / d x_%d: jet %.10g, central difference %.10g\n", names[q], k, jets[q].v[k],
+                  fd);
+      // Relative to the derivative, floored at kGradientFloor of value / x.
+      const double scale = std::max(std::abs(fd), kGradientFloor * std::abs(values[q] / x0[k]));
+      EXPECT_NEAR(jets[q].v[k], fd, tolerance[q] * scale) << names[q] << ", variable " << k;
+    }
   }
 }
 
