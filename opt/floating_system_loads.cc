@@ -691,4 +691,45 @@ FloatingSystemLoadsSummary EvaluateFloatingSystem(const hydro::FloatingSystemMes
   return summary;
 }
 
+std::string FloatingBridgeError::BriefReport() const {
+  std::ostringstream s;
+  s.precision(3);
+  s << "d = " << separation_m << " m: AEP " << 100 * aep_relative << " %, design tension "
+    << 100 * design_tension_relative << " %, steel " << 100 * steel_mass_relative
+    << " % of the direct BEM's bridge; coefficients " << coefficients.BriefReport();
+  return s.str();
+}
+
+FloatingSystemLoadsSummary MeasureFloatingBridgeError(const FloatingSystemSurrogate& surrogate,
+                                                      const FloatingSystemSample& held_out,
+                                                      const hydro::FloatingSystemMesh& mesh,
+                                                      const hydro::FloatingSystemModel& model,
+                                                      const FloatingSystemLoadsInputs& inputs,
+                                                      FloatingBridgeError* error,
+                                                      double max_coefficient_omega_rad_s) {
+  FLAPFARM_CHECK(error != nullptr);
+  *error = FloatingBridgeError{};
+  error->separation_m = held_out.separation_m;
+  error->coefficients =
+      MeasureFloatingSurrogateError(surrogate, held_out, max_coefficient_omega_rad_s);
+  hydro::FloatingSystemDatabase db;
+  surrogate.At(held_out.separation_m, &db);
+  FloatingSystemLoads direct, modelled;
+  auto usable = [](const FloatingSystemLoadsSummary& s) {
+    return s.termination == cost::Termination::kConverged ||
+           s.termination == cost::Termination::kNoConvergence;
+  };
+  const FloatingSystemLoadsSummary sd =
+      EvaluateFloatingSystem(mesh, model, held_out.database, inputs, &direct);
+  if (!usable(sd)) return sd;
+  const FloatingSystemLoadsSummary ss = EvaluateFloatingSystem(mesh, model, db, inputs, &modelled);
+  if (!usable(ss)) return ss;
+  auto relative = [](double a, double b) { return std::abs(a / b - 1.0); };
+  error->aep_relative = relative(modelled.aep_wh, direct.aep_wh);
+  error->design_tension_relative =
+      relative(modelled.mooring.design_tension_n, direct.mooring.design_tension_n);
+  error->steel_mass_relative = relative(modelled.steel_mass_kg, direct.steel_mass_kg);
+  return ss;
+}
+
 }  // namespace flapfarm::opt

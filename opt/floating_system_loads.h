@@ -74,6 +74,7 @@
 #include "hydro/waves/environment.h"
 #include "hydro/waves/spectrum.h"
 #include "opt/floating_sea_response.h"
+#include "opt/floating_surrogate.h"
 
 namespace flapfarm::opt {
 
@@ -358,6 +359,28 @@ FloatingSystemLoadsSummary EvaluateFloatingSystem(const hydro::FloatingSystemMes
                                                   const hydro::FloatingSystemDatabase& database,
                                                   const FloatingSystemLoadsInputs& inputs,
                                                   FloatingSystemLoads* loads);
+
+// The floating surrogate's error where a study reads it: the bridge on the surrogate's database at
+// a held-out separation against the bridge on the direct BEM there (DESIGN.md: the surrogate's
+// held-out error is reported with every study), with the coefficients' errors.
+struct FloatingBridgeError {
+  double separation_m = 0.0;             // [m]
+  double aep_relative = 0.0;             // |surrogate / BEM - 1| of FloatingSystemLoads::aep_wh
+  double design_tension_relative = 0.0;  // of the worst line's design tension in the storm
+  double steel_mass_relative = 0.0;      // of the floating platform's steel mass
+  FloatingSurrogateError coefficients;   // MeasureFloatingSurrogateError up to max_omega
+  std::string BriefReport() const;
+};
+
+// `mesh` and `model` are the system at held_out.separation_m (inputs.geometry's), `inputs` the
+// bridge's; the coefficients are compared up to max_coefficient_omega_rad_s. Returns the first
+// evaluation's summary that is neither converged nor kNoConvergence (*error then incomplete), else
+// the surrogate evaluation's; throws as EvaluateFloatingSystem and FloatingSystemSurrogate::At.
+FloatingSystemLoadsSummary MeasureFloatingBridgeError(
+    const FloatingSystemSurrogate& surrogate, const FloatingSystemSample& held_out,
+    const hydro::FloatingSystemMesh& mesh, const hydro::FloatingSystemModel& model,
+    const FloatingSystemLoadsInputs& inputs, FloatingBridgeError* error,
+    double max_coefficient_omega_rad_s = kAllFrequencies);
 
 }  // namespace flapfarm::opt
 

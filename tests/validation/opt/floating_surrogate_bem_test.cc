@@ -185,27 +185,17 @@ TEST(FloatingSurrogate, MatchesTheBemAtAHeldOutSeparation) {
 
 TEST(FloatingSurrogate, TheBridgeOnItGivesTheHeldOutDesign) {
   const Fixture& f = Get();
-  const FloatingSystemLoadsInputs in = Inputs(kHeldOut);
-  hydro::FloatingSystemDatabase db;
-  f.surrogate.At(kHeldOut, &db);
-  FloatingSystemLoads direct, modelled;
-  const FloatingSystemLoadsSummary sd = EvaluateFloatingSystem(
-      f.held_out.mesh, f.held_out.model, f.held_out.sample.database, in, &direct);
-  const FloatingSystemLoadsSummary ss =
-      EvaluateFloatingSystem(f.held_out.mesh, f.held_out.model, db, in, &modelled);
-  ASSERT_EQ(sd.termination, cost::Termination::kConverged) << sd.BriefReport();
-  ASSERT_EQ(ss.termination, cost::Termination::kConverged) << ss.BriefReport();
-  const double aep = std::abs(modelled.aep_wh / direct.aep_wh - 1.0);
-  const double tension =
-      std::abs(modelled.mooring.design_tension_n / direct.mooring.design_tension_n - 1.0);
-  const double steel = std::abs(modelled.steel_mass_kg / direct.steel_mass_kg - 1.0);
-  std::printf(
-      "bridge at d = %.1f m, surrogate vs BEM: AEP %.3g %%, design tension %.3g %%, steel "
-      "%.3g %%\n",
-      kHeldOut, 100 * aep, 100 * tension, 100 * steel);
-  EXPECT_LT(aep, kMaxOutputError);
-  EXPECT_LT(tension, kMaxOutputError);
-  EXPECT_LT(steel, kMaxOutputError);
+  FloatingBridgeError e;
+  const FloatingSystemLoadsSummary s =
+      MeasureFloatingBridgeError(f.surrogate, f.held_out.sample, f.held_out.mesh, f.held_out.model,
+                                 Inputs(kHeldOut), &e, kMaxResolvedOmega);
+  ASSERT_EQ(s.termination, cost::Termination::kConverged) << s.BriefReport();
+  std::printf("bridge, surrogate vs BEM: %s\n", e.BriefReport().c_str());
+  EXPECT_EQ(e.separation_m, kHeldOut);
+  EXPECT_LT(e.aep_relative, kMaxOutputError);
+  EXPECT_LT(e.design_tension_relative, kMaxOutputError);
+  EXPECT_LT(e.steel_mass_relative, kMaxOutputError);
+  EXPECT_LT(e.coefficients.radiation_relative, kMaxCoefficientError);
 }
 
 TEST(FloatingSurrogate, TransformRateIsTheTransformsChangeWithSeparation) {
