@@ -580,8 +580,8 @@ BemSummary SolveFrequencyImpl(const Mesh& mesh, const std::vector<Mode>& modes,
     AssembleQuarterInfluenceMatrices(quarter_panels, *green, wave_io, x_plane, &sq, &dq);
     if (use_cache) {
       for (int k = 0; k < 4; ++k) {
-        sq[k].real() += cache->data->s[k];
-        dq[k].real() += cache->data->d[k];
+        AddRankinePart(cache->data->s[k], threads, &sq[k]);
+        AddRankinePart(cache->data->d[k], threads, &dq[k]);
       }
     }
     t1 = Clock::now();
@@ -639,10 +639,10 @@ BemSummary SolveFrequencyImpl(const Mesh& mesh, const std::vector<Mode>& modes,
     Eigen::MatrixXcd ss, ds, sa, da;
     AssembleSymmetricInfluenceMatrices(half_panels, *green, wave_io, &copies, &ss, &ds, &sa, &da);
     if (use_cache) {
-      ss.real() += cache->data->s[0];
-      ds.real() += cache->data->d[0];
-      sa.real() += cache->data->s[1];
-      da.real() += cache->data->d[1];
+      AddRankinePart(cache->data->s[0], threads, &ss);
+      AddRankinePart(cache->data->d[0], threads, &ds);
+      AddRankinePart(cache->data->s[1], threads, &sa);
+      AddRankinePart(cache->data->d[1], threads, &da);
     }
     t1 = Clock::now();
     Eigen::MatrixXcd rs(nn, nm + nh), ra(nn, nm + nh);
@@ -714,8 +714,8 @@ BemSummary SolveFrequencyImpl(const Mesh& mesh, const std::vector<Mode>& modes,
     Eigen::MatrixXcd s, d;
     AssembleInfluenceMatrices(panels, *green, wave_io, 0, &copies, &s, &d);
     if (use_cache) {
-      s.real() += cache->data->s[0];
-      d.real() += cache->data->d[0];
+      AddRankinePart(cache->data->s[0], threads, &s);
+      AddRankinePart(cache->data->d[0], threads, &d);
     }
     t1 = Clock::now();
     Eigen::setNbThreads(SolveThreads(threads, n));

@@ -182,8 +182,8 @@ BlockSolverSummary SolveBlockSystem(const std::vector<const Panel*>& panels,
       }
       self_options.include_rankine = false;
       AssembleInfluenceMatrices(own, green, self_options, 0, nullptr, &s, &d);
-      s.real() += cache->s[slot];
-      d.real() += cache->d[slot];
+      AddRankinePart(cache->s[slot], threads, &s);
+      AddRankinePart(cache->d[slot], threads, &d);
     }
     if (!blocks.lu[o].Compute(d, false, threads)) {
       summary.message =

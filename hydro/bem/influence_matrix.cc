@@ -257,9 +257,12 @@ bool IsCopied(const PanelCopies* copies, int i, int j) {
 }
 
 // Fills the copied entries of *m from the computed ones.
-void FillCopies(const PanelCopies* copies, Eigen::MatrixXcd* m) {
+// Columns on `threads` threads: an entry copied is never an original (group < 0 there), so no
+// task reads what another writes.
+void FillCopies(const PanelCopies* copies, int threads, Eigen::MatrixXcd* m) {
   if (copies == nullptr) return;
   const int n = static_cast<int>(m->rows());
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (int j = 0; j < n; ++j) {
     if (copies->group[j] < 0) continue;
     for (int i = 0; i < n; ++i) {
@@ -335,6 +338,13 @@ PanelCopies FindTranslatedCopies(const std::vector<const Panel*>& panels,
   return copies;
 }
 
+void AddRankinePart(const Eigen::MatrixXd& rankine, int threads, Eigen::MatrixXcd* m) {
+  FLAPFARM_CHECK(rankine.rows() == m->rows() && rankine.cols() == m->cols());
+  const int n = static_cast<int>(m->cols());
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int j = 0; j < n; ++j) m->col(j).real() += rankine.col(j);
+}
+
 void AssembleInfluenceMatrices(const std::vector<const Panel*>& panels, const GreenFunction& green,
                                const InfluenceOptions& options, int mirror_sign,
                                const PanelCopies* copies, Eigen::MatrixXcd* s,
@@ -394,8 +404,8 @@ void AssembleInfluenceMatrices(const std::vector<const Panel*>& panels, const Gr
       Store(ctx, i, j, value, gradient, i == j, s, d);
     }
   }
-  FillCopies(copies, s);
-  FillCopies(copies, d);
+  FillCopies(copies, threads, s);
+  FillCopies(copies, threads, d);
 }
 
 void AssembleSymmetricInfluenceMatrices(const std::vector<const Panel*>& panels,
@@ -425,7 +435,7 @@ void AssembleSymmetricInfluenceMatrices(const std::vector<const Panel*>& panels,
     }
   }
   for (Eigen::MatrixXcd* m : {s_symmetric, d_symmetric, s_antisymmetric, d_antisymmetric}) {
-    FillCopies(copies, m);
+    FillCopies(copies, threads, m);
   }
 }
 

@@ -70,6 +70,11 @@ struct PanelCopies {
   int CopiedPanelCount() const;
 };
 
+// *m += rankine (as its real part), column by column on `threads` threads: the cached,
+// frequency-independent Rankine part of an influence matrix added to the wave part assembled at
+// a frequency (the same sums for any thread count). Precondition: equal sizes.
+void AddRankinePart(const Eigen::MatrixXd& rankine, int threads, Eigen::MatrixXcd* m);
+
 // Finds the copies: body[i] names panel i's body; a body is a copy of an earlier one (itself not
 // a copy) when it has as many panels and each panel (vertices, centroid, normal, area, vertex
 // count, lid flag) is the earlier body's panel of the same rank moved by one horizontal offset,
