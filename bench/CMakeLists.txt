@@ -10,3 +10,8 @@ add_executable(bench_sweep bench_sweep.cc)
 flapfarm_target_defaults(bench_sweep)
 target_link_libraries(bench_sweep PRIVATE flapfarm::hydro)
 target_compile_definitions(bench_bem PRIVATE FLAPFARM_TEST_DATA_DIR="${FLAPFARM_TEST_DATA_DIR}")
+
+add_executable(bench_interaction bench_interaction.cc)
+flapfarm_target_defaults(bench_interaction)
+target_link_libraries(bench_interaction PRIVATE flapfarm::hydro Ceres::ceres benchmark::benchmark)
+target_compile_definitions(bench_interaction PRIVATE FLAPFARM_TEST_DATA_DIR="${FLAPFARM_TEST_DATA_DIR}")

@@ -15,6 +15,13 @@ template <int N>
 struct ScalarTraits<ceres::Jet<double, N>> {
   static constexpr bool kHasDerivatives = true;
   static double Value(const ceres::Jet<double, N>& x) { return x.a; }
+  static constexpr int kDimension = N;
+  static double Derivative(const ceres::Jet<double, N>& x, int k) { return x.v[k]; }
+  static ceres::Jet<double, N> FromParts(double value, const double* derivatives) {
+    ceres::Jet<double, N> x(value);
+    for (int k = 0; k < N; ++k) x.v[k] = derivatives[k];
+    return x;
+  }
 };
 
 }  // namespace flapfarm::hydro

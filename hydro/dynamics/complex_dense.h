@@ -9,8 +9,8 @@
 //
 // A scalar type T needs: construction from double, + - * / with T and with double, sqrt, atan2
 // found by argument-dependent lookup (std:: ones for double), and a specialisation of
-// ScalarTraits<T> (value part and whether T carries derivatives). hydro/ knows no such type by
-// name: opt/jet_traits.h specialises ScalarTraits for ceres::Jet.
+// ScalarTraits<T> (value part, whether T carries derivatives, and access to them). hydro/ knows no
+// such type by name: opt/jet_traits.h specialises ScalarTraits for ceres::Jet.
 //
 // Thread safety: plain values and pure functions; no shared state.
 
@@ -35,6 +35,12 @@ template <>
 struct ScalarTraits<double> {
   static constexpr bool kHasDerivatives = false;
   static double Value(double x) { return x; }
+  // The derivative parts, for code that differentiates implicitly (the array interaction
+  // model's linear solve, hydro/interaction/interaction_solver.h): their count, the k-th, and
+  // a scalar made of a value and kDimension derivative parts.
+  static constexpr int kDimension = 0;
+  static double Derivative(double, int) { return 0.0; }
+  static double FromParts(double value, const double*) { return value; }
 };
 
 template <typename T>
@@ -200,63 +206,6 @@ bool SolveComplexLinear(DenseMatrix<Complex<T>>* a, std::vector<Complex<T>>* b) 
     x[k] = Div(s, m(k, k));
   }
   for (const Complex<T>& z : x) {
-    if (!IsFinite(z)) return false;
-  }
-  return true;
-}
-
-// As SolveComplexLinear, for every column of *b with one factorisation: on return *b holds X
-// with A X = B (b is n x r) and *a the LU factors. Returns false as SolveComplexLinear does.
-// Used by the array interaction model (hydro/interaction/interaction_solver.h), whose system
-// has one right-hand side per heading and per radiating mode.
-template <typename T>
-bool SolveComplexLinearColumns(DenseMatrix<Complex<T>>* a, DenseMatrix<Complex<T>>* b) {
-  FLAPFARM_CHECK(a != nullptr && b != nullptr);
-  const int n = a->rows;
-  const int r = b->cols;
-  FLAPFARM_CHECK(a->cols == n && b->rows == n);
-  DenseMatrix<Complex<T>>& m = *a;
-  DenseMatrix<Complex<T>>& x = *b;
-  double largest = 0.0;
-  for (const Complex<T>& z : m.data) {
-    if (!IsFinite(z)) return false;
-    largest = std::max(largest, ValueAbs(z));
-  }
-  for (const Complex<T>& z : x.data) {
-    if (!IsFinite(z)) return false;
-  }
-  if (n == 0) return true;
-  const double tiny = n * std::numeric_limits<double>::epsilon() * largest;
-  for (int k = 0; k < n; ++k) {
-    int pivot = k;
-    double best = ValueAbs(m(k, k));
-    for (int i = k + 1; i < n; ++i) {
-      const double v = ValueAbs(m(i, k));
-      if (v > best) {
-        best = v;
-        pivot = i;
-      }
-    }
-    if (!(best > tiny)) return false;
-    if (pivot != k) {
-      for (int j = 0; j < n; ++j) std::swap(m(k, j), m(pivot, j));
-      for (int j = 0; j < r; ++j) std::swap(x(k, j), x(pivot, j));
-    }
-    for (int i = k + 1; i < n; ++i) {
-      if (ValueAbs(m(i, k)) == 0.0 && !ScalarTraits<T>::kHasDerivatives) continue;
-      const Complex<T> f = Div(m(i, k), m(k, k));
-      for (int j = k + 1; j < n; ++j) m(i, j) -= f * m(k, j);
-      for (int j = 0; j < r; ++j) x(i, j) -= f * x(k, j);
-    }
-  }
-  for (int k = n - 1; k >= 0; --k) {
-    for (int c = 0; c < r; ++c) {
-      Complex<T> s = x(k, c);
-      for (int j = k + 1; j < n; ++j) s -= m(k, j) * x(j, c);
-      x(k, c) = Div(s, m(k, k));
-    }
-  }
-  for (const Complex<T>& z : x.data) {
     if (!IsFinite(z)) return false;
   }
   return true;

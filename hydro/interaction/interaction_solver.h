@@ -23,6 +23,8 @@
 // exact derivatives; include opt/jet_traits.h for Jets). The characteristics are plain doubles.
 // Thread safety: pure functions; no shared state.
 
+#include <Eigen/Core>
+#include <Eigen/LU>
 #include <cmath>
 #include <complex>
 #include <string>
@@ -100,6 +102,8 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
   using interaction_internal::Promote;
   using std::cos;
   using std::sin;
+  using Traits = ScalarTraits<T>;
+  using Cd = std::complex<double>;
   FLAPFARM_CHECK(solution != nullptr);
   {
     std::vector<int> body_types;
@@ -114,33 +118,25 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
   const int count = static_cast<int>(bodies.size());
   const PartialWaveBasis& basis = types.front().basis;
   const int size = basis.Size();
+  const int orders = basis.OrderCount();
   const int n_max = basis.max_order;
   const double k0 = basis.wave_numbers[0];
   const int heading_count = static_cast<int>(headings.size());
+  auto value = [](const Complex<T>& z) { return Cd(ValueOf(z.re), ValueOf(z.im)); };
 
-  // e^{i n psi_j} for n = -N..N, and each body's DTM in the global frame:
+  // e^{i n psi_j} for n = -N..N; each body's DTM in the global frame is
   // B_global(p, n) = e^{-i p psi} B(p, n) e^{i n psi}.
   std::vector<std::vector<Complex<T>>> turn(count);
-  std::vector<DenseMatrix<Complex<T>>> dtm(count);
   for (int j = 0; j < count; ++j) {
     const Complex<T> unit(cos(bodies[j].orientation), sin(bodies[j].orientation));
     std::vector<Complex<T>>& e = turn[j];
-    e.assign(2 * n_max + 1, Complex<T>(T(1.0)));
+    e.assign(orders, Complex<T>(T(1.0)));
     for (int n = 1; n <= n_max; ++n) {
       e[n_max + n] = e[n_max + n - 1] * unit;
       e[n_max - n] = e[n_max - n + 1] * Conj(unit);
     }
-    const Eigen::MatrixXcd& b = types[bodies[j].type].diffraction_transfer;
-    dtm[j].Resize(size, size);
-    for (int r = 0; r < size; ++r) {
-      const Complex<T> left = Conj(e[r % basis.OrderCount()]);
-      for (int c = 0; c < size; ++c) {
-        if (b(r, c) == 0.0) continue;
-        dtm[j](r, c) = left * Promote<T>(b(r, c)) * e[c % basis.OrderCount()];
-      }
-    }
   }
-  // Translations T_ji (receiving j, source i), kept for the forces.
+  // Translations T_ji (receiving j, source i).
   std::vector<DenseMatrix<Complex<T>>> translation(static_cast<size_t>(count) * count);
   for (int j = 0; j < count; ++j) {
     for (int i = 0; i < count; ++i) {
@@ -149,37 +145,49 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
                         bodies[j].y - bodies[i].y, &translation[j * count + i]);
     }
   }
-  // The system: A_j - B_j sum_{i != j} T_ji A_i = rhs_j, solved for the scaled unknowns
-  // s_j A_j with s_j(m, n) = |S_mn(k_m r_j)|, the size of each outgoing wave on the body's
-  // circle (as Linton & Evans's A Z_n): the raw coefficients span ~(k a)^(2N) and the
-  // translations ~(k L)^(-2N), which would leave the elimination badly scaled.
+  // The system A_j - B_j sum_{i != j} T_ji A_i = rhs_j is solved for the scaled unknowns
+  // s_j A_j with s_j(m, n) = |S_mn(k_m r_j)|, the size of each outgoing wave on the body's circle
+  // (as Linton & Evans's A Z_n): the raw coefficients span ~(k a)^(2N) and the translations
+  // ~(k L)^(-2N), which would leave the elimination badly scaled. Its value part is factorised
+  // once (Eigen's partial-pivoting LU); the derivative parts of a scalar with derivatives follow
+  // from the same factors (implicit differentiation: M dA = d(rhs) - dM A).
   const int unknowns = count * size;
-  std::vector<double> scale(unknowns);
+  Eigen::VectorXd scale(unknowns);
   for (int j = 0; j < count; ++j) {
     const double radius = types[bodies[j].type].radius_m;
     for (int m = 0; m < basis.ModeCount(); ++m) {
       for (int n = -n_max; n <= n_max; ++n) {
         const Complex<double> v =
             RadialFunction(PartialWaveKind::kOutgoing, m, n, basis.wave_numbers[m] * radius);
-        scale[j * size + basis.Index(m, n)] = std::hypot(v.re, v.im);
+        scale(j * size + basis.Index(m, n)) = std::hypot(v.re, v.im);
       }
     }
   }
-  DenseMatrix<Complex<T>> system(unknowns, unknowns);
+  std::vector<Eigen::MatrixXcd> dtm(count);  // value parts, global frame
   for (int j = 0; j < count; ++j) {
-    for (int r = 0; r < size; ++r) system(j * size + r, j * size + r) = Complex<T>(T(1.0));
+    const Eigen::MatrixXcd& b = types[bodies[j].type].diffraction_transfer;
+    Eigen::VectorXcd e(size);
+    for (int r = 0; r < size; ++r) e(r) = value(turn[j][r % orders]);
+    dtm[j] = e.conjugate().asDiagonal() * b * e.asDiagonal();
+  }
+  Eigen::MatrixXcd system = Eigen::MatrixXcd::Identity(unknowns, unknowns);
+  for (int j = 0; j < count; ++j) {
     for (int i = 0; i < count; ++i) {
       if (i == j) continue;
       const DenseMatrix<Complex<T>>& t = translation[j * count + i];
-      for (int r = 0; r < size; ++r) {
-        for (int s = 0; s < size; ++s) {
-          if (ValueAbs(dtm[j](r, s)) == 0.0 && !ScalarTraits<T>::kHasDerivatives) continue;
-          for (int c = 0; c < size; ++c) {
-            system(j * size + r, i * size + c) -=
-                (scale[j * size + r] / scale[i * size + c]) * (dtm[j](r, s) * t(s, c));
-          }
+      // Depth modes do not mix in T_ji: multiply block by block.
+      for (int m = 0; m < basis.ModeCount(); ++m) {
+        Eigen::MatrixXcd block(orders, orders);
+        for (int r = 0; r < orders; ++r) {
+          for (int c = 0; c < orders; ++c) block(r, c) = value(t(m * orders + r, m * orders + c));
         }
+        system.block(j * size, i * size + m * orders, size, orders) -=
+            dtm[j].middleCols(m * orders, orders) * block;
       }
+      system.block(j * size, i * size, size, size) =
+          scale.segment(j * size, size).asDiagonal() *
+          system.block(j * size, i * size, size, size) *
+          scale.segment(i * size, size).cwiseInverse().asDiagonal();
     }
   }
   // Degrees of freedom: the force rows of bodies with radiation characteristics.
@@ -191,11 +199,13 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
     solution->dof_offset[j] = dofs;
     dofs += static_cast<int>(c.radiation.cols());
   }
-  // Right-hand sides: headings, then dofs. Ambient regular coefficients about X_j (unit wave
-  // amplitude): (i g / omega) e^{-i k (X_j cos beta + Y_j sin beta)} (-i)^n e^{-i n beta}.
+  const int columns = heading_count + dofs;
+  // The incident coefficients each right-hand side brings to each body: the ambient wave's
+  // (i g / omega) e^{-i k (X_j cos beta + Y_j sin beta)} (-i)^n e^{-i n beta} (unit amplitude),
+  // or a radiating body's own waves R_k e^{-i p psi_k} (to which B_j is not applied).
   std::vector<std::vector<std::vector<Complex<T>>>> ambient(
       heading_count, std::vector<std::vector<Complex<T>>>(count));
-  DenseMatrix<Complex<T>> rhs(unknowns, heading_count + dofs);
+  DenseMatrix<Complex<T>> rhs(unknowns, columns);
   for (int h = 0; h < heading_count; ++h) {
     const double beta = headings[h];
     for (int j = 0; j < count; ++j) {
@@ -205,14 +215,18 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
       const Complex<T> common =
           Complex<T>(T(0.0), T(basis.g / basis.omega)) * Complex<T>(cos(phase), sin(phase));
       for (int n = -n_max; n <= n_max; ++n) {
-        const std::complex<double> f = std::pow(std::complex<double>(0.0, -1.0), n) *
-                                       std::exp(std::complex<double>(0.0, -n * beta));
+        const Cd f = std::pow(Cd(0.0, -1.0), n) * std::exp(Cd(0.0, -n * beta));
         a[basis.Index(0, n)] = common * Promote<T>(f);
       }
+      // B_j a in T: B_j's orientation factors carry derivatives too.
+      const Eigen::MatrixXcd& b = types[bodies[j].type].diffraction_transfer;
       for (int r = 0; r < size; ++r) {
-        Complex<T> s;
-        for (int c = 0; c < size; ++c) s += dtm[j](r, c) * a[c];
-        rhs(j * size + r, h) = s;
+        Complex<T> sum;
+        for (int c = 0; c < size; ++c) {
+          if (b(r, c) == 0.0) continue;
+          sum += Promote<T>(b(r, c)) * (turn[j][c % orders] * a[c]);
+        }
+        rhs(j * size + r, h) = Conj(turn[j][r % orders]) * sum;
       }
     }
   }
@@ -222,16 +236,77 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
     for (int q = 0; q < rad.cols(); ++q) {
       for (int r = 0; r < size; ++r) {
         rhs(j * size + r, heading_count + solution->dof_offset[j] + q) =
-            Conj(turn[j][r % basis.OrderCount()]) * Promote<T>(rad(r, q));
+            Conj(turn[j][r % orders]) * Promote<T>(rad(r, q));
       }
     }
   }
+  Eigen::MatrixXcd values(unknowns, columns);
   for (int r = 0; r < unknowns; ++r) {
-    for (int c = 0; c < rhs.cols; ++c) rhs(r, c) = scale[r] * rhs(r, c);
+    for (int c = 0; c < columns; ++c) values(r, c) = scale(r) * value(rhs(r, c));
   }
-  if (!SolveComplexLinearColumns(&system, &rhs)) return false;
-  for (int r = 0; r < unknowns; ++r) {
-    for (int c = 0; c < rhs.cols; ++c) rhs(r, c) = (1.0 / scale[r]) * rhs(r, c);
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(system);
+  values = lu.solve(values);
+  if (!values.allFinite()) return false;
+  // Reject a numerically singular system: the solve must reproduce its right-hand sides.
+  {
+    Eigen::MatrixXcd check(unknowns, columns);
+    for (int r = 0; r < unknowns; ++r) {
+      for (int c = 0; c < columns; ++c) check(r, c) = scale(r) * value(rhs(r, c));
+    }
+    const double residual = (system * values - check).norm();
+    if (!(residual <= 1e-8 * std::max(check.norm(), 1e-300))) return false;
+  }
+  values = scale.cwiseInverse().asDiagonal() * values;
+  // The outgoing coefficients in T.
+  DenseMatrix<Complex<T>> outgoing(unknowns, columns);
+  if constexpr (!Traits::kHasDerivatives) {
+    for (int r = 0; r < unknowns; ++r) {
+      for (int c = 0; c < columns; ++c) outgoing(r, c) = Promote<T>(values(r, c));
+    }
+  } else {
+    // Residual of the system at the value solution, evaluated in T: its value part is the
+    // rounding of the solve, its derivative parts d(rhs) - dM A.
+    constexpr int kDim = Traits::kDimension;
+    std::vector<Eigen::MatrixXcd> derivative(kDim, Eigen::MatrixXcd(unknowns, columns));
+    for (int c = 0; c < columns; ++c) {
+      for (int j = 0; j < count; ++j) {
+        std::vector<Complex<T>> incident(size, Complex<T>());
+        for (int i = 0; i < count; ++i) {
+          if (i == j) continue;
+          std::vector<Complex<T>> a(size);
+          for (int r = 0; r < size; ++r) a[r] = Promote<T>(values(i * size + r, c));
+          MultiplyAdd(translation[j * count + i], a, &incident);
+        }
+        const Eigen::MatrixXcd& b = types[bodies[j].type].diffraction_transfer;
+        for (int r = 0; r < size; ++r) {
+          Complex<T> sum;
+          for (int k = 0; k < size; ++k) {
+            if (b(r, k) == 0.0) continue;
+            sum += Promote<T>(b(r, k)) * (turn[j][k % orders] * incident[k]);
+          }
+          const Complex<T> residual = rhs(j * size + r, c) + Conj(turn[j][r % orders]) * sum;
+          for (int d = 0; d < kDim; ++d) {
+            derivative[d](j * size + r, c) =
+                scale(j * size + r) *
+                Cd(Traits::Derivative(residual.re, d), Traits::Derivative(residual.im, d));
+          }
+        }
+      }
+    }
+    Eigen::MatrixXcd stacked(unknowns, columns * kDim);
+    for (int d = 0; d < kDim; ++d) stacked.middleCols(d * columns, columns) = derivative[d];
+    stacked = scale.cwiseInverse().asDiagonal() * lu.solve(stacked);
+    std::vector<double> re(kDim), im(kDim);
+    for (int r = 0; r < unknowns; ++r) {
+      for (int c = 0; c < columns; ++c) {
+        for (int d = 0; d < kDim; ++d) {
+          re[d] = stacked(r, d * columns + c).real();
+          im[d] = stacked(r, d * columns + c).imag();
+        }
+        outgoing(r, c) = Complex<T>(Traits::FromParts(values(r, c).real(), re.data()),
+                                    Traits::FromParts(values(r, c).imag(), im.data()));
+      }
+    }
   }
 
   // Incident coefficients at body j from the others' outgoing waves, for right-hand side col,
@@ -241,16 +316,16 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
     if (extra != nullptr) incident = *extra;
     for (int i = 0; i < count; ++i) {
       if (i == j) continue;
-      std::vector<Complex<T>> outgoing(size);
-      for (int r = 0; r < size; ++r) outgoing[r] = rhs(i * size + r, col);
-      MultiplyAdd(translation[j * count + i], outgoing, &incident);
+      std::vector<Complex<T>> a(size);
+      for (int r = 0; r < size; ++r) a[r] = outgoing(i * size + r, col);
+      MultiplyAdd(translation[j * count + i], a, &incident);
     }
     const Eigen::MatrixXcd& f = types[bodies[j].type].force_transfer;
     std::vector<Complex<T>> force(f.rows(), Complex<T>());
     for (int p = 0; p < f.rows(); ++p) {
       for (int c = 0; c < size; ++c) {
         if (f(p, c) == 0.0) continue;
-        force[p] += Promote<T>(f(p, c)) * turn[j][c % basis.OrderCount()] * incident[c];
+        force[p] += Promote<T>(f(p, c)) * (turn[j][c % orders] * incident[c]);
       }
     }
     return force;
@@ -264,7 +339,7 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
     for (int h = 0; h < heading_count; ++h) {
       const std::vector<Complex<T>> force = forces_from_others(j, h, &ambient[h][j]);
       for (int p = 0; p < rows; ++p) solution->excitation[j](p, h) = force[p];
-      for (int r = 0; r < size; ++r) solution->scattered[j](r, h) = rhs(j * size + r, h);
+      for (int r = 0; r < size; ++r) solution->scattered[j](r, h) = outgoing(j * size + r, h);
     }
   }
   solution->radiation_force.Resize(dofs, dofs);
@@ -281,9 +356,8 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
         }
       }
       for (int p = 0; p < ck.radiation.cols(); ++p) {
-        const double omega = basis.omega;
         solution->radiation_force(solution->dof_offset[k] + p, col) +=
-            Complex<T>(T(-ck.damping(p, q)), T(-omega * ck.added_mass(p, q)));
+            Complex<T>(T(-ck.damping(p, q)), T(-basis.omega * ck.added_mass(p, q)));
       }
     }
   }
