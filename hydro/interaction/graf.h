@@ -69,6 +69,15 @@ void TranslationMatrix(const PartialWaveBasis& basis, PartialWaveKind kind, cons
   }
 }
 
+// The derivatives of TranslationMatrix(basis, kind, dx, dy) with respect to dx and dy, in double,
+// from the chain rule on S_q(kL) e^{i q a}: d/d(dx) = [k S_q'(kL) cos a - i q S_q(kL) sin a / L]
+// e^{i q a}, d/d(dy) = [k S_q'(kL) sin a + i q S_q(kL) cos a / L] e^{i q a}. The interaction
+// solver differentiates through them (a few double matrix products instead of products of
+// scalars with derivatives). Precondition: (dx, dy) != 0.
+void TranslationMatrixGradient(const PartialWaveBasis& basis, PartialWaveKind kind, double dx,
+                               double dy, DenseMatrix<Complex<double>>* t_dx,
+                               DenseMatrix<Complex<double>>* t_dy);
+
 }  // namespace flapfarm::hydro
 
 #endif  // FLAPFARM_HYDRO_INTERACTION_GRAF_H_

@@ -77,17 +77,6 @@ Complex<T> Promote(const std::complex<double>& z) {
   return Complex<T>(T(z.real()), T(z.imag()));
 }
 
-// y += a x for a dense a and vector x.
-template <typename T>
-void MultiplyAdd(const DenseMatrix<Complex<T>>& a, const std::vector<Complex<T>>& x,
-                 std::vector<Complex<T>>* y) {
-  for (int r = 0; r < a.rows; ++r) {
-    Complex<T> s;
-    for (int c = 0; c < a.cols; ++c) s += a(r, c) * x[c];
-    (*y)[r] += s;
-  }
-}
-
 }  // namespace interaction_internal
 
 // Solves the layout `bodies` (types index `types`) for the plane-wave headings [rad] and, for
@@ -98,7 +87,6 @@ template <typename T>
 bool SolveArray(const std::vector<BodyCharacteristics>& types,
                 const std::vector<ArrayBody<T>>& bodies, const std::vector<double>& headings,
                 ArraySolution<T>* solution) {
-  using interaction_internal::MultiplyAdd;
   using interaction_internal::Promote;
   using std::cos;
   using std::sin;
@@ -257,26 +245,68 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
     if (!(residual <= 1e-8 * std::max(check.norm(), 1e-300))) return false;
   }
   values = scale.cwiseInverse().asDiagonal() * values;
-  // The outgoing coefficients in T.
+  // The outgoing coefficients in T. With derivatives: the residual of the system at the value
+  // solution, evaluated in T, has the derivative parts d(rhs) - dM A; the translations enter it
+  // through their double gradients (TranslationMatrixGradient) times the derivative parts of the
+  // relative coordinates, so no product of two scalars with derivatives runs over a whole
+  // matrix.
+  auto to_eigen = [&](const DenseMatrix<Complex<T>>& t) {
+    Eigen::MatrixXcd out(t.rows, t.cols);
+    for (int r = 0; r < t.rows; ++r) {
+      for (int c = 0; c < t.cols; ++c) out(r, c) = value(t(r, c));
+    }
+    return out;
+  };
   DenseMatrix<Complex<T>> outgoing(unknowns, columns);
   if constexpr (!Traits::kHasDerivatives) {
     for (int r = 0; r < unknowns; ++r) {
       for (int c = 0; c < columns; ++c) outgoing(r, c) = Promote<T>(values(r, c));
     }
   } else {
-    // Residual of the system at the value solution, evaluated in T: its value part is the
-    // rounding of the solve, its derivative parts d(rhs) - dM A.
     constexpr int kDim = Traits::kDimension;
+    std::vector<Eigen::MatrixXcd> t0(static_cast<size_t>(count) * count), t_dx(t0.size()),
+        t_dy(t0.size());
+    std::vector<T> shift_x(t0.size(), T(0.0)), shift_y(t0.size(), T(0.0));
+    for (int j = 0; j < count; ++j) {
+      for (int i = 0; i < count; ++i) {
+        if (i == j) continue;
+        const size_t pair = static_cast<size_t>(j) * count + i;
+        const T dx = bodies[j].x - bodies[i].x, dy = bodies[j].y - bodies[i].y;
+        shift_x[pair] = dx - T(ValueOf(dx));  // value 0, the derivative parts of dx
+        shift_y[pair] = dy - T(ValueOf(dy));
+        DenseMatrix<Complex<double>> gx, gy;
+        TranslationMatrixGradient(basis, PartialWaveKind::kOutgoing, ValueOf(dx), ValueOf(dy), &gx,
+                                  &gy);
+        t0[pair] = to_eigen(translation[pair]);
+        Eigen::MatrixXcd ex(size, size), ey(size, size);
+        for (int r = 0; r < size; ++r) {
+          for (int c = 0; c < size; ++c) {
+            ex(r, c) = Cd(gx(r, c).re, gx(r, c).im);
+            ey(r, c) = Cd(gy(r, c).re, gy(r, c).im);
+          }
+        }
+        t_dx[pair] = std::move(ex);
+        t_dy[pair] = std::move(ey);
+      }
+    }
     std::vector<Eigen::MatrixXcd> derivative(kDim, Eigen::MatrixXcd(unknowns, columns));
+    std::vector<Complex<T>> incident(size);
     for (int c = 0; c < columns; ++c) {
       for (int j = 0; j < count; ++j) {
-        std::vector<Complex<T>> incident(size, Complex<T>());
+        Eigen::VectorXcd w = Eigen::VectorXcd::Zero(size);
+        for (int r = 0; r < size; ++r) incident[r] = Complex<T>();
         for (int i = 0; i < count; ++i) {
           if (i == j) continue;
-          std::vector<Complex<T>> a(size);
-          for (int r = 0; r < size; ++r) a[r] = Promote<T>(values(i * size + r, c));
-          MultiplyAdd(translation[j * count + i], a, &incident);
+          const size_t pair = static_cast<size_t>(j) * count + i;
+          const auto a = values.col(c).segment(i * size, size);
+          w += t0[pair] * a;
+          const Eigen::VectorXcd wx = t_dx[pair] * a, wy = t_dy[pair] * a;
+          for (int r = 0; r < size; ++r) {
+            incident[r] += Complex<T>(wx(r).real() * shift_x[pair] + wy(r).real() * shift_y[pair],
+                                      wx(r).imag() * shift_x[pair] + wy(r).imag() * shift_y[pair]);
+          }
         }
+        for (int r = 0; r < size; ++r) incident[r] += Promote<T>(w(r));
         const Eigen::MatrixXcd& b = types[bodies[j].type].diffraction_transfer;
         for (int r = 0; r < size; ++r) {
           Complex<T> sum;
@@ -309,23 +339,44 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
     }
   }
 
-  // Incident coefficients at body j from the others' outgoing waves, for right-hand side col,
-  // turned into body j's frame and multiplied by its force transfer matrix.
-  auto forces_from_others = [&](int j, int col, const std::vector<Complex<T>>* extra) {
-    std::vector<Complex<T>> incident(size, Complex<T>());
-    if (extra != nullptr) incident = *extra;
+  // Forces: body j's force transfer in its own frame times the incident coefficients, its
+  // ambient ones plus the others' outgoing waves translated, G_ji = F_j e^{i n psi_j} T_ji
+  // formed once per pair.
+  std::vector<DenseMatrix<Complex<T>>> gain(static_cast<size_t>(count) * count);
+  std::vector<DenseMatrix<Complex<T>>> own(count);  // F_j e^{i n psi_j}
+  for (int j = 0; j < count; ++j) {
+    const Eigen::MatrixXcd& f = types[bodies[j].type].force_transfer;
+    const int rows = static_cast<int>(f.rows());
+    own[j].Resize(rows, size);
+    for (int p = 0; p < rows; ++p) {
+      for (int k = 0; k < size; ++k) {
+        if (f(p, k) != 0.0) own[j](p, k) = Promote<T>(f(p, k)) * turn[j][k % orders];
+      }
+    }
     for (int i = 0; i < count; ++i) {
       if (i == j) continue;
-      std::vector<Complex<T>> a(size);
-      for (int r = 0; r < size; ++r) a[r] = outgoing(i * size + r, col);
-      MultiplyAdd(translation[j * count + i], a, &incident);
+      const DenseMatrix<Complex<T>>& t = translation[static_cast<size_t>(j) * count + i];
+      DenseMatrix<Complex<T>>& g = gain[static_cast<size_t>(j) * count + i];
+      g.Resize(rows, size);
+      for (int p = 0; p < rows; ++p) {
+        for (int k = 0; k < size; ++k) {
+          if (f(p, k) == 0.0) continue;
+          for (int c = 0; c < size; ++c) g(p, c) += own[j](p, k) * t(k, c);
+        }
+      }
     }
-    const Eigen::MatrixXcd& f = types[bodies[j].type].force_transfer;
-    std::vector<Complex<T>> force(f.rows(), Complex<T>());
-    for (int p = 0; p < f.rows(); ++p) {
-      for (int c = 0; c < size; ++c) {
-        if (f(p, c) == 0.0) continue;
-        force[p] += Promote<T>(f(p, c)) * (turn[j][c % orders] * incident[c]);
+  }
+  auto forces_from_others = [&](int j, int col, const std::vector<Complex<T>>* extra) {
+    const int rows = own[j].rows;
+    std::vector<Complex<T>> force(rows, Complex<T>());
+    for (int p = 0; p < rows; ++p) {
+      if (extra != nullptr) {
+        for (int k = 0; k < size; ++k) force[p] += own[j](p, k) * (*extra)[k];
+      }
+      for (int i = 0; i < count; ++i) {
+        if (i == j) continue;
+        const DenseMatrix<Complex<T>>& g = gain[static_cast<size_t>(j) * count + i];
+        for (int c = 0; c < size; ++c) force[p] += g(p, c) * outgoing(i * size + c, col);
       }
     }
     return force;

@@ -177,5 +177,28 @@ TEST(Graf, TranslationDerivativesMatchFiniteDifferences) {
   }
 }
 
+TEST(Graf, AnalyticTranslationGradientEqualsTheJetDerivatives) {
+  using Jet = ceres::Jet<double, 2>;
+  constexpr double kMaxRelError = 1e-12;  // two exact derivative formulas, rounding apart
+  const PartialWaveBasis basis = MakePartialWaveBasis(0.7, SeventyMetres(), 6, 3);
+  for (PartialWaveKind kind : {PartialWaveKind::kOutgoing, PartialWaveKind::kRegular}) {
+    const double dx = -17.0, dy = 26.0;
+    DenseMatrix<Complex<Jet>> tj;
+    TranslationMatrix(basis, kind, Jet(dx, 0), Jet(dy, 1), &tj);
+    DenseMatrix<Complex<double>> gx, gy;
+    TranslationMatrixGradient(basis, kind, dx, dy, &gx, &gy);
+    double worst = 0.0;
+    for (size_t e = 0; e < tj.data.size(); ++e) {
+      const Complex<Jet>& z = tj.data[e];
+      const double scale =
+          std::max({std::hypot(z.re.v[0], z.im.v[0]), std::hypot(z.re.v[1], z.im.v[1]), 1e-300});
+      worst =
+          std::max({worst, std::hypot(gx.data[e].re - z.re.v[0], gx.data[e].im - z.im.v[0]) / scale,
+                    std::hypot(gy.data[e].re - z.re.v[1], gy.data[e].im - z.im.v[1]) / scale});
+    }
+    EXPECT_LT(worst, kMaxRelError) << "kind " << static_cast<int>(kind);
+  }
+}
+
 }  // namespace
 }  // namespace flapfarm::hydro
