@@ -21,6 +21,11 @@
 //
 // Templated on the real scalar T of the positions and orientations (double, or ceres::Jet for
 // exact derivatives; include opt/jet_traits.h for Jets). The characteristics are plain doubles.
+// The system's value part is factorised once in double (Eigen's partial-pivoting LU); with
+// derivatives, they come from implicit differentiation with the same factors, M dA = d(rhs) -
+// dM A, the translations' derivatives entering through their analytic double gradients
+// (TranslationMatrixGradient). Cost: O((bodies x D)^3) for the LU, D = (2N + 1)(M + 1)
+// (BENCHMARKS.md).
 // Thread safety: pure functions; no shared state.
 
 #include <Eigen/Core>
@@ -235,14 +240,17 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
   const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(system);
   values = lu.solve(values);
   if (!values.allFinite()) return false;
-  // Reject a numerically singular system: the solve must reproduce its right-hand sides.
+  // Reject a numerically singular system: the solve must reproduce its right-hand sides. A
+  // partial-pivoting LU of a well-conditioned system does so to ~1e-14; a relative residual
+  // above 1e-8 means a condition number beyond ~1e8, where the coefficients are not to be used.
+  constexpr double kMaxRelativeResidual = 1e-8;
   {
     Eigen::MatrixXcd check(unknowns, columns);
     for (int r = 0; r < unknowns; ++r) {
       for (int c = 0; c < columns; ++c) check(r, c) = scale(r) * value(rhs(r, c));
     }
     const double residual = (system * values - check).norm();
-    if (!(residual <= 1e-8 * std::max(check.norm(), 1e-300))) return false;
+    if (!(residual <= kMaxRelativeResidual * std::max(check.norm(), 1e-300))) return false;
   }
   values = scale.cwiseInverse().asDiagonal() * values;
   // The outgoing coefficients in T. With derivatives: the residual of the system at the value

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <string>
 
 #include "hydro/bem/bem_solver.h"
@@ -62,10 +63,13 @@ double CouplingError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return e;
 }
 
-TEST(FlapArrayInteraction, ThreeFlapsMatchTheFullBemIn70Metres) {
+// The interaction model against the full BEM for flaps at `positions` (all facing +x: the full
+// BEM's hinge modes turn about y), at each omega; prints the truncation table and returns the
+// worst errors at the checked truncation (kOrder, kEvanescent).
+Errors CompareWithFullBem(const std::vector<Eigen::Vector2d>& positions,
+                          const std::vector<double>& omegas) {
   Environment env;
   env.depth_m = 70.0;
-  const std::vector<Eigen::Vector2d> positions = {{0.0, 0.0}, {27.0, 11.0}, {-7.0, 31.0}};
   const std::vector<double> headings = {0.0, 30.0 * M_PI / 180.0};
   const Body flap = CoarseFlap();
   Mesh single;
@@ -82,20 +86,28 @@ TEST(FlapArrayInteraction, ThreeFlapsMatchTheFullBemIn70Metres) {
     array_modes.push_back(
         HingePitchMode(array, static_cast<int>(b), positions[b].x(), -kHingeDepth));
   }
-  std::printf("flap radius %.3f m; spacings %.1f, %.1f, %.1f m\n", radius,
-              (positions[1] - positions[0]).norm(), (positions[2] - positions[0]).norm(),
-              (positions[2] - positions[1]).norm());
+  double closest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < positions.size(); ++i) {
+    for (size_t j = i + 1; j < positions.size(); ++j) {
+      closest = std::min(closest, (positions[i] - positions[j]).norm());
+    }
+  }
+  std::printf("%zu flaps, radius %.3f m, closest centres %.1f m apart\n", positions.size(), radius,
+              closest);
   Errors worst_accepted;
-  for (double omega : {0.5, 0.8, 1.1}) {
+  for (double omega : omegas) {
     FrequencyResult full;
     const BemSummary fs =
         SolveFrequency(array, array_modes, env, omega, headings, BemOptions{}, &full);
-    ASSERT_EQ(fs.termination, Termination::kSuccess) << fs.BriefReport();
+    EXPECT_EQ(fs.termination, Termination::kSuccess) << fs.BriefReport();
     const PartialWaveBasis basis = MakePartialWaveBasis(omega, env, kMaxOrder, kMaxEvanescent);
     BemSummary cs;
     const BodyCharacteristics big = BodyCharacteristicsFromBem(single, single_modes, env, basis,
                                                                radius, BemOptions{}, nullptr, &cs);
-    ASSERT_EQ(cs.termination, Termination::kSuccess) << cs.BriefReport();
+    EXPECT_EQ(cs.termination, Termination::kSuccess) << cs.BriefReport();
+    if (fs.termination != Termination::kSuccess || cs.termination != Termination::kSuccess) {
+      return {1.0, 1.0, 1.0};  // fails the caller's checks
+    }
     std::printf(
         "omega = %.2f rad/s (k a = %.2f): full BEM %.2f s, one flap's characteristics %.2f s\n"
         "   N   M   A err    B err    X err   (coupling relative to the diagonal)\n",
@@ -108,7 +120,7 @@ TEST(FlapArrayInteraction, ThreeFlapsMatchTheFullBemIn70Metres) {
         std::vector<ArrayBody<double>> bodies;
         for (const Eigen::Vector2d& p : positions) bodies.push_back({0, p.x(), p.y(), 0.0});
         ArraySolution<double> s;
-        ASSERT_TRUE(SolveArray(types, bodies, headings, &s));
+        EXPECT_TRUE(SolveArray(types, bodies, headings, &s));
         const int n = static_cast<int>(positions.size());
         Eigen::MatrixXd a(n, n), b(n, n);
         for (int i = 0; i < n; ++i) {
@@ -139,9 +151,24 @@ TEST(FlapArrayInteraction, ThreeFlapsMatchTheFullBemIn70Metres) {
       }
     }
   }
-  EXPECT_LT(worst_accepted.added_mass, kMaxRelError);
-  EXPECT_LT(worst_accepted.damping, kMaxRelError);
-  EXPECT_LT(worst_accepted.excitation, kMaxRelError);
+  return worst_accepted;
+}
+
+TEST(FlapArrayInteraction, ThreeFlapsMatchTheFullBemIn70Metres) {
+  const Errors e = CompareWithFullBem({{0.0, 0.0}, {27.0, 11.0}, {-7.0, 31.0}}, {0.5, 0.8, 1.1});
+  EXPECT_LT(e.added_mass, kMaxRelError);
+  EXPECT_LT(e.damping, kMaxRelError);
+  EXPECT_LT(e.excitation, kMaxRelError);
+}
+
+// Measured 2026-12-24 (closest centres 27.5 m): A 0.19 %, B 0.72 %, X 0.53 % worst over
+// omega = 0.6, 1.0 rad/s.
+TEST(FlapArrayInteraction, FiveFlapsMatchTheFullBemIn70Metres) {
+  const Errors e = CompareWithFullBem(
+      {{0.0, 0.0}, {26.0, -9.0}, {-5.0, 28.0}, {33.0, 24.0}, {-30.0, 6.0}}, {0.6, 1.0});
+  EXPECT_LT(e.added_mass, kMaxRelError);
+  EXPECT_LT(e.damping, kMaxRelError);
+  EXPECT_LT(e.excitation, kMaxRelError);
 }
 
 // One flap's characteristics at omega in 70 m, truncated at (order, evanescent).
@@ -337,6 +364,42 @@ TEST(FlapArrayInteraction, AClusterOfTwoFlapsBesideASingleFlapMatchesTheFullBem)
     worst = std::max({worst, ea, eb, ex});
   }
   EXPECT_LT(worst, kMaxRelError);
+}
+
+// The generalised Haskind relation ties the force transfer (pressure of the diffraction
+// solutions) to the radiation characteristics (Green-identity projections of the radiation
+// solutions): with X_q = i omega rho int (phi_I dphi_q/dn - phi_q dphi_I/dn) dS (bem_solver.h)
+// and the projections of bem_characteristics.h, an incident partial wave (m, n) exerts
+//   F_q(0, n) = 4 omega rho N_0 (-1)^n R_{0,-n}(q),   F_q(m, n) = -2 pi i omega rho N_m
+//   R_{m,-n}(q).
+// Checked for the propagating and the evanescent modes of one flap.
+TEST(FlapArrayInteraction, ForceTransferAndRadiationCharacteristicsSatisfyHaskind) {
+  // The BEM's direct and Haskind excitations differ by the discretisation (identities_test.cc);
+  // measured 2026-12-24 on the coarse flap: 8e-5 (propagating) to 4.4e-4 (4th evanescent mode)
+  // of each mode's largest force transfer; 1e-3 leaves twice that.
+  constexpr double kMaxRelErrorHaskind = 1e-3;
+  Environment env;
+  env.depth_m = 70.0;
+  const BodyCharacteristics c = CoarseFlapCharacteristics(0.8, 6, 4);
+  const PartialWaveBasis& basis = c.basis;
+  double worst = 0.0;
+  for (int m = 0; m < basis.ModeCount(); ++m) {
+    const double norm = basis.DepthNorm(m);
+    double scale = 0.0, error = 0.0;
+    for (int n = -basis.max_order; n <= basis.max_order; ++n) {
+      const Cd r = c.radiation(basis.Index(m, -n), 0);
+      const Cd predicted = m == 0
+                               ? 4.0 * 0.8 * env.rho_kg_m3 * norm * ((n % 2 == 0) ? 1.0 : -1.0) * r
+                               : Cd(0.0, -2.0 * M_PI * 0.8 * env.rho_kg_m3 * norm) * r;
+      const Cd direct = c.force_transfer(0, basis.Index(m, n));
+      scale = std::max(scale, std::abs(direct));
+      error = std::max(error, std::abs(predicted - direct));
+    }
+    std::printf("depth mode %d: Haskind error %.2e of the largest force transfer %.3e\n", m,
+                error / scale, scale);
+    worst = std::max(worst, error / scale);
+  }
+  EXPECT_LT(worst, kMaxRelErrorHaskind);
 }
 
 TEST(FlapArrayInteraction, RefusesFlapsWhoseCirclesOverlap) {
