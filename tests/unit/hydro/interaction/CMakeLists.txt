@@ -1,3 +1,3 @@
 flapfarm_add_test(NAME unit_hydro_interaction LABEL unit
-  SOURCES graf_test.cc interaction_solver_test.cc
+  SOURCES characteristics_test.cc graf_test.cc interaction_solver_test.cc
   LIBS flapfarm::hydro Ceres::ceres)
