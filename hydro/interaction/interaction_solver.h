@@ -88,38 +88,50 @@ Complex<T> Promote(const std::complex<double>& z) {
 // the bodies with radiation characteristics, every mode. Throws InputError (CheckArrayLayout)
 // for a bad layout. Returns false (solution unspecified) when the interaction system is
 // singular or not finite.
+namespace interaction_internal {
+
+// What the steps of SolveArray share about one layout. Borrows types and bodies.
 template <typename T>
-bool SolveArray(const std::vector<BodyCharacteristics>& types,
-                const std::vector<ArrayBody<T>>& bodies, const std::vector<double>& headings,
-                ArraySolution<T>* solution) {
-  using interaction_internal::Promote;
+struct Layout {
+  const std::vector<BodyCharacteristics>& types;
+  const std::vector<ArrayBody<T>>& bodies;
+  const PartialWaveBasis& basis;
+  std::vector<std::vector<Complex<T>>> turn;         // per body: e^{i n psi_j}, n = -N..N
+  std::vector<DenseMatrix<Complex<T>>> translation;  // [j * count + i]: T_ji, receiving j
+  Eigen::VectorXd scale;                             // unknowns: |S_mn(k_m r_j)|
+  std::vector<int> dof_offset;                       // per body, -1 for a fixed body
+  int dofs = 0;
+};
+
+template <typename T>
+std::complex<double> ValueOfComplex(const Complex<T>& z) {
+  return {ValueOf(z.re), ValueOf(z.im)};
+}
+template <typename T>
+Eigen::MatrixXcd ToEigen(const DenseMatrix<Complex<T>>& t) {
+  Eigen::MatrixXcd out(t.rows, t.cols);
+  for (int r = 0; r < t.rows; ++r) {
+    for (int c = 0; c < t.cols; ++c) out(r, c) = ValueOfComplex(t(r, c));
+  }
+  return out;
+}
+
+// Orientation factors, translations, scales of the unknowns and the degrees of freedom.
+template <typename T>
+void PrepareLayout(Layout<T>* l) {
   using std::cos;
   using std::sin;
-  using Traits = ScalarTraits<T>;
-  using Cd = std::complex<double>;
-  FLAPFARM_CHECK(solution != nullptr);
-  {
-    std::vector<int> body_types;
-    std::vector<double> x, y;
-    for (const ArrayBody<T>& b : bodies) {
-      body_types.push_back(b.type);
-      x.push_back(ValueOf(b.x));
-      y.push_back(ValueOf(b.y));
-    }
-    CheckArrayLayout(types, body_types, x, y);
-  }
+  const std::vector<BodyCharacteristics>& types = l->types;
+  const std::vector<ArrayBody<T>>& bodies = l->bodies;
+  const PartialWaveBasis& basis = l->basis;
   const int count = static_cast<int>(bodies.size());
-  const PartialWaveBasis& basis = types.front().basis;
   const int size = basis.Size();
   const int orders = basis.OrderCount();
   const int n_max = basis.max_order;
-  const double k0 = basis.wave_numbers[0];
-  const int heading_count = static_cast<int>(headings.size());
-  auto value = [](const Complex<T>& z) { return Cd(ValueOf(z.re), ValueOf(z.im)); };
-
   // e^{i n psi_j} for n = -N..N; each body's DTM in the global frame is
   // B_global(p, n) = e^{-i p psi} B(p, n) e^{i n psi}.
-  std::vector<std::vector<Complex<T>>> turn(count);
+  std::vector<std::vector<Complex<T>>>& turn = l->turn;
+  turn.assign(count, {});
   for (int j = 0; j < count; ++j) {
     const Complex<T> unit(cos(bodies[j].orientation), sin(bodies[j].orientation));
     std::vector<Complex<T>>& e = turn[j];
@@ -130,7 +142,8 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
     }
   }
   // Translations T_ji (receiving j, source i).
-  std::vector<DenseMatrix<Complex<T>>> translation(static_cast<size_t>(count) * count);
+  std::vector<DenseMatrix<Complex<T>>>& translation = l->translation;
+  translation.assign(static_cast<size_t>(count) * count, {});
   for (int j = 0; j < count; ++j) {
     for (int i = 0; i < count; ++i) {
       if (i == j) continue;
@@ -144,8 +157,8 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
   // ~(k L)^(-2N), which would leave the elimination badly scaled. Its value part is factorised
   // once (Eigen's partial-pivoting LU); the derivative parts of a scalar with derivatives follow
   // from the same factors (implicit differentiation: M dA = d(rhs) - dM A).
-  const int unknowns = count * size;
-  Eigen::VectorXd scale(unknowns);
+  Eigen::VectorXd& scale = l->scale;
+  scale.resize(count * size);
   for (int j = 0; j < count; ++j) {
     const double radius = types[bodies[j].type].radius_m;
     for (int m = 0; m < basis.ModeCount(); ++m) {
@@ -156,13 +169,37 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
       }
     }
   }
+  // Degrees of freedom: the force rows of bodies with radiation characteristics.
+  l->dof_offset.assign(count, -1);
+  int& dofs = l->dofs;
+  dofs = 0;
+  for (int j = 0; j < count; ++j) {
+    const BodyCharacteristics& c = types[bodies[j].type];
+    if (c.radiation.size() == 0) continue;
+    l->dof_offset[j] = dofs;
+    dofs += static_cast<int>(c.radiation.cols());
+  }
+}
+
+// The value part of the (scaled) interaction system.
+template <typename T>
+Eigen::MatrixXcd ValueSystem(const Layout<T>& l) {
+  const std::vector<BodyCharacteristics>& types = l.types;
+  const std::vector<ArrayBody<T>>& bodies = l.bodies;
+  const PartialWaveBasis& basis = l.basis;
+  const int count = static_cast<int>(bodies.size());
+  const int size = basis.Size();
+  const int orders = basis.OrderCount();
+  const std::vector<std::vector<Complex<T>>>& turn = l.turn;
+  const std::vector<DenseMatrix<Complex<T>>>& translation = l.translation;
   std::vector<Eigen::MatrixXcd> dtm(count);  // value parts, global frame
   for (int j = 0; j < count; ++j) {
     const Eigen::MatrixXcd& b = types[bodies[j].type].diffraction_transfer;
     Eigen::VectorXcd e(size);
-    for (int r = 0; r < size; ++r) e(r) = value(turn[j][r % orders]);
+    for (int r = 0; r < size; ++r) e(r) = ValueOfComplex(turn[j][r % orders]);
     dtm[j] = e.conjugate().asDiagonal() * b * e.asDiagonal();
   }
+  const int unknowns = count * size;
   Eigen::MatrixXcd system = Eigen::MatrixXcd::Identity(unknowns, unknowns);
   for (int j = 0; j < count; ++j) {
     for (int i = 0; i < count; ++i) {
@@ -172,37 +209,49 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
       for (int m = 0; m < basis.ModeCount(); ++m) {
         Eigen::MatrixXcd block(orders, orders);
         for (int r = 0; r < orders; ++r) {
-          for (int c = 0; c < orders; ++c) block(r, c) = value(t(m * orders + r, m * orders + c));
+          for (int c = 0; c < orders; ++c)
+            block(r, c) = ValueOfComplex(t(m * orders + r, m * orders + c));
         }
         system.block(j * size, i * size + m * orders, size, orders) -=
             dtm[j].middleCols(m * orders, orders) * block;
       }
       system.block(j * size, i * size, size, size) =
-          scale.segment(j * size, size).asDiagonal() *
+          l.scale.segment(j * size, size).asDiagonal() *
           system.block(j * size, i * size, size, size) *
-          scale.segment(i * size, size).cwiseInverse().asDiagonal();
+          l.scale.segment(i * size, size).cwiseInverse().asDiagonal();
     }
   }
-  // Degrees of freedom: the force rows of bodies with radiation characteristics.
-  solution->dof_offset.assign(count, -1);
-  int dofs = 0;
-  for (int j = 0; j < count; ++j) {
-    const BodyCharacteristics& c = types[bodies[j].type];
-    if (c.radiation.size() == 0) continue;
-    solution->dof_offset[j] = dofs;
-    dofs += static_cast<int>(c.radiation.cols());
-  }
-  const int columns = heading_count + dofs;
+  return system;
+}
+
+// The right-hand sides (headings, then degrees of freedom) in T and the ambient incident
+// coefficients of every heading at every body.
+template <typename T>
+void RightHandSides(const Layout<T>& l, const std::vector<double>& headings,
+                    std::vector<std::vector<std::vector<Complex<T>>>>* ambient,
+                    DenseMatrix<Complex<T>>* rhs) {
+  using std::cos;
+  using std::sin;
+  using Cd = std::complex<double>;
+  const std::vector<BodyCharacteristics>& types = l.types;
+  const std::vector<ArrayBody<T>>& bodies = l.bodies;
+  const PartialWaveBasis& basis = l.basis;
+  const int count = static_cast<int>(bodies.size());
+  const int size = basis.Size();
+  const int orders = basis.OrderCount();
+  const int n_max = basis.max_order;
+  const std::vector<std::vector<Complex<T>>>& turn = l.turn;
+  const double k0 = basis.wave_numbers[0];
+  const int heading_count = static_cast<int>(headings.size());
   // The incident coefficients each right-hand side brings to each body: the ambient wave's
   // (i g / omega) e^{-i k (X_j cos beta + Y_j sin beta)} (-i)^n e^{-i n beta} (unit amplitude),
   // or a radiating body's own waves R_k e^{-i p psi_k} (to which B_j is not applied).
-  std::vector<std::vector<std::vector<Complex<T>>>> ambient(
-      heading_count, std::vector<std::vector<Complex<T>>>(count));
-  DenseMatrix<Complex<T>> rhs(unknowns, columns);
+  ambient->assign(heading_count, std::vector<std::vector<Complex<T>>>(count));
+  rhs->Resize(count * size, heading_count + l.dofs);
   for (int h = 0; h < heading_count; ++h) {
     const double beta = headings[h];
     for (int j = 0; j < count; ++j) {
-      std::vector<Complex<T>>& a = ambient[h][j];
+      std::vector<Complex<T>>& a = (*ambient)[h][j];
       a.assign(size, Complex<T>());
       const T phase = -k0 * (bodies[j].x * std::cos(beta) + bodies[j].y * std::sin(beta));
       const Complex<T> common =
@@ -219,26 +268,36 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
           if (b(r, c) == 0.0) continue;
           sum += Promote<T>(b(r, c)) * (turn[j][c % orders] * a[c]);
         }
-        rhs(j * size + r, h) = Conj(turn[j][r % orders]) * sum;
+        (*rhs)(j * size + r, h) = Conj(turn[j][r % orders]) * sum;
       }
     }
   }
   for (int j = 0; j < count; ++j) {
-    if (solution->dof_offset[j] < 0) continue;
+    if (l.dof_offset[j] < 0) continue;
     const Eigen::MatrixXcd& rad = types[bodies[j].type].radiation;
     for (int q = 0; q < rad.cols(); ++q) {
       for (int r = 0; r < size; ++r) {
-        rhs(j * size + r, heading_count + solution->dof_offset[j] + q) =
+        (*rhs)(j * size + r, heading_count + l.dof_offset[j] + q) =
             Conj(turn[j][r % orders]) * Promote<T>(rad(r, q));
       }
     }
   }
-  Eigen::MatrixXcd values(unknowns, columns);
+}
+
+// Solves the value system for the value parts of rhs; *solution holds the unscaled outgoing
+// coefficients. Returns false when the system is singular to working precision.
+template <typename T>
+bool SolveValues(const Layout<T>& l, const Eigen::MatrixXcd& system,
+                 const DenseMatrix<Complex<T>>& rhs, Eigen::PartialPivLU<Eigen::MatrixXcd>* lu,
+                 Eigen::MatrixXcd* solution) {
+  const int unknowns = rhs.rows, columns = rhs.cols;
+  Eigen::MatrixXcd& values = *solution;
+  values.resize(unknowns, columns);
   for (int r = 0; r < unknowns; ++r) {
-    for (int c = 0; c < columns; ++c) values(r, c) = scale(r) * value(rhs(r, c));
+    for (int c = 0; c < columns; ++c) values(r, c) = l.scale(r) * ValueOfComplex(rhs(r, c));
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(system);
-  values = lu.solve(values);
+  lu->compute(system);
+  values = lu->solve(values);
   if (!values.allFinite()) return false;
   // Reject a numerically singular system: the solve must reproduce its right-hand sides. A
   // partial-pivoting LU of a well-conditioned system does so to ~1e-14; a relative residual
@@ -247,25 +306,39 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
   {
     Eigen::MatrixXcd check(unknowns, columns);
     for (int r = 0; r < unknowns; ++r) {
-      for (int c = 0; c < columns; ++c) check(r, c) = scale(r) * value(rhs(r, c));
+      for (int c = 0; c < columns; ++c) check(r, c) = l.scale(r) * ValueOfComplex(rhs(r, c));
     }
     const double residual = (system * values - check).norm();
     if (!(residual <= kMaxRelativeResidual * std::max(check.norm(), 1e-300))) return false;
   }
-  values = scale.cwiseInverse().asDiagonal() * values;
+  values = l.scale.cwiseInverse().asDiagonal() * values;
+  return true;
+}
+
+// The outgoing coefficients in T: the values, and for a scalar with derivatives their
+// derivative parts by implicit differentiation with the factors *lu.
+template <typename T>
+void DifferentiateSolution(const Layout<T>& l, const Eigen::PartialPivLU<Eigen::MatrixXcd>& lu,
+                           const DenseMatrix<Complex<T>>& rhs, const Eigen::MatrixXcd& values,
+                           DenseMatrix<Complex<T>>* out) {
+  using Traits = ScalarTraits<T>;
+  using Cd = std::complex<double>;
+  const std::vector<BodyCharacteristics>& types = l.types;
+  const std::vector<ArrayBody<T>>& bodies = l.bodies;
+  const PartialWaveBasis& basis = l.basis;
+  const int count = static_cast<int>(bodies.size());
+  const int size = basis.Size();
+  const int orders = basis.OrderCount();
+  const std::vector<std::vector<Complex<T>>>& turn = l.turn;
+  const std::vector<DenseMatrix<Complex<T>>>& translation = l.translation;
   // The outgoing coefficients in T. With derivatives: the residual of the system at the value
   // solution, evaluated in T, has the derivative parts d(rhs) - dM A; the translations enter it
   // through their double gradients (TranslationMatrixGradient) times the derivative parts of the
   // relative coordinates, so no product of two scalars with derivatives runs over a whole
   // matrix.
-  auto to_eigen = [&](const DenseMatrix<Complex<T>>& t) {
-    Eigen::MatrixXcd out(t.rows, t.cols);
-    for (int r = 0; r < t.rows; ++r) {
-      for (int c = 0; c < t.cols; ++c) out(r, c) = value(t(r, c));
-    }
-    return out;
-  };
-  DenseMatrix<Complex<T>> outgoing(unknowns, columns);
+  const int unknowns = rhs.rows, columns = rhs.cols;
+  DenseMatrix<Complex<T>>& outgoing = *out;
+  outgoing.Resize(unknowns, columns);
   if constexpr (!Traits::kHasDerivatives) {
     for (int r = 0; r < unknowns; ++r) {
       for (int c = 0; c < columns; ++c) outgoing(r, c) = Promote<T>(values(r, c));
@@ -285,7 +358,7 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
         DenseMatrix<Complex<double>> gx, gy;
         TranslationMatrixGradient(basis, PartialWaveKind::kOutgoing, ValueOf(dx), ValueOf(dy), &gx,
                                   &gy);
-        t0[pair] = to_eigen(translation[pair]);
+        t0[pair] = ToEigen(translation[pair]);
         Eigen::MatrixXcd ex(size, size), ey(size, size);
         for (int r = 0; r < size; ++r) {
           for (int c = 0; c < size; ++c) {
@@ -325,7 +398,7 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
           const Complex<T> residual = rhs(j * size + r, c) + Conj(turn[j][r % orders]) * sum;
           for (int d = 0; d < kDim; ++d) {
             derivative[d](j * size + r, c) =
-                scale(j * size + r) *
+                l.scale(j * size + r) *
                 Cd(Traits::Derivative(residual.re, d), Traits::Derivative(residual.im, d));
           }
         }
@@ -333,7 +406,7 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
     }
     Eigen::MatrixXcd stacked(unknowns, columns * kDim);
     for (int d = 0; d < kDim; ++d) stacked.middleCols(d * columns, columns) = derivative[d];
-    stacked = scale.cwiseInverse().asDiagonal() * lu.solve(stacked);
+    stacked = l.scale.cwiseInverse().asDiagonal() * lu.solve(stacked);
     std::vector<double> re(kDim), im(kDim);
     for (int r = 0; r < unknowns; ++r) {
       for (int c = 0; c < columns; ++c) {
@@ -346,7 +419,22 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
       }
     }
   }
+}
 
+// Excitation, scattered coefficients and radiation forces from the outgoing coefficients.
+template <typename T>
+void CollectForces(const Layout<T>& l,
+                   const std::vector<std::vector<std::vector<Complex<T>>>>& ambient,
+                   const DenseMatrix<Complex<T>>& outgoing, ArraySolution<T>* solution) {
+  const std::vector<BodyCharacteristics>& types = l.types;
+  const std::vector<ArrayBody<T>>& bodies = l.bodies;
+  const PartialWaveBasis& basis = l.basis;
+  const int count = static_cast<int>(bodies.size());
+  const int size = basis.Size();
+  const int orders = basis.OrderCount();
+  const std::vector<std::vector<Complex<T>>>& turn = l.turn;
+  const std::vector<DenseMatrix<Complex<T>>>& translation = l.translation;
+  const int heading_count = static_cast<int>(ambient.size());
   // Forces: body j's force transfer in its own frame times the incident coefficients, its
   // ambient ones plus the others' outgoing waves translated, G_ji = F_j e^{i n psi_j} T_ji
   // formed once per pair.
@@ -401,25 +489,63 @@ bool SolveArray(const std::vector<BodyCharacteristics>& types,
       for (int r = 0; r < size; ++r) solution->scattered[j](r, h) = outgoing(j * size + r, h);
     }
   }
-  solution->radiation_force.Resize(dofs, dofs);
+  solution->radiation_force.Resize(l.dofs, l.dofs);
   for (int k = 0; k < count; ++k) {
-    if (solution->dof_offset[k] < 0) continue;
+    if (l.dof_offset[k] < 0) continue;
     const BodyCharacteristics& ck = types[bodies[k].type];
     for (int q = 0; q < ck.radiation.cols(); ++q) {
-      const int col = solution->dof_offset[k] + q;
+      const int col = l.dof_offset[k] + q;
       for (int j = 0; j < count; ++j) {
-        if (solution->dof_offset[j] < 0) continue;
+        if (l.dof_offset[j] < 0) continue;
         const std::vector<Complex<T>> force = forces_from_others(j, heading_count + col, nullptr);
         for (int p = 0; p < static_cast<int>(force.size()); ++p) {
-          solution->radiation_force(solution->dof_offset[j] + p, col) = force[p];
+          solution->radiation_force(l.dof_offset[j] + p, col) = force[p];
         }
       }
       for (int p = 0; p < ck.radiation.cols(); ++p) {
-        solution->radiation_force(solution->dof_offset[k] + p, col) +=
+        solution->radiation_force(l.dof_offset[k] + p, col) +=
             Complex<T>(T(-ck.damping(p, q)), T(-basis.omega * ck.added_mass(p, q)));
       }
     }
   }
+}
+
+}  // namespace interaction_internal
+
+// Solves the layout `bodies` (types index `types`) for the plane-wave headings [rad] and, for
+// the bodies with radiation characteristics, every mode. Throws InputError (CheckArrayLayout)
+// for a bad layout. Returns false (solution unspecified) when the interaction system is
+// singular or not finite.
+template <typename T>
+bool SolveArray(const std::vector<BodyCharacteristics>& types,
+                const std::vector<ArrayBody<T>>& bodies, const std::vector<double>& headings,
+                ArraySolution<T>* solution) {
+  FLAPFARM_CHECK(solution != nullptr);
+  {
+    std::vector<int> body_types;
+    std::vector<double> x, y;
+    for (const ArrayBody<T>& b : bodies) {
+      body_types.push_back(b.type);
+      x.push_back(ValueOf(b.x));
+      y.push_back(ValueOf(b.y));
+    }
+    CheckArrayLayout(types, body_types, x, y);
+  }
+  interaction_internal::Layout<T> layout{types, bodies, types.front().basis, {}, {}, {}, {}, 0};
+  interaction_internal::PrepareLayout(&layout);
+  std::vector<std::vector<std::vector<Complex<T>>>> ambient;
+  DenseMatrix<Complex<T>> rhs;
+  interaction_internal::RightHandSides(layout, headings, &ambient, &rhs);
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
+  Eigen::MatrixXcd values;
+  if (!interaction_internal::SolveValues(layout, interaction_internal::ValueSystem(layout), rhs,
+                                         &lu, &values)) {
+    return false;
+  }
+  DenseMatrix<Complex<T>> outgoing;
+  interaction_internal::DifferentiateSolution(layout, lu, rhs, values, &outgoing);
+  solution->dof_offset = layout.dof_offset;
+  interaction_internal::CollectForces(layout, ambient, outgoing, solution);
   return true;
 }
 
