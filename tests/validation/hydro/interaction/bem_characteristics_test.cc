@@ -226,6 +226,16 @@ TEST(CylinderArrays, FullBemWithItsDefaultLidMatchesLintonEvansUpToKaOne) {
   }
 }
 
+// Issue 14's acceptance, 0.5 % against Linton & Evans, on a finer mesh: two cylinders at 0.1 m
+// panels (5120), measured 2026-12-24 without the lid 0.16 % (ka = 1) and 0.44 % (ka = 2); with
+// the default lid 0.71 % and 1.60 %, the lid's error issue 14 reports (not fixed here).
+TEST(CylinderArrays, FullBemOnAFineMeshWithoutTheLidIsWithinHalfAPercentOfLintonEvans) {
+  constexpr double kMaxRelErrorIssue14 = 0.005;
+  for (double ka : {1.0, 2.0}) {
+    ExpectFullBemMatchesLintonEvans(kPair, 0.1, ka, false, kMaxRelErrorIssue14);
+  }
+}
+
 TEST(CylinderArrays, FullBemWithoutTheLidMatchesLintonEvansUpToKaTwo) {
   for (double ka : {1.0, 2.0}) {
     ExpectFullBemMatchesLintonEvans(kPair, 0.15, ka, false, kMaxRelErrorFullBemNoLid);
