@@ -15,3 +15,8 @@ add_executable(bench_floating bench_floating.cc)
 flapfarm_target_defaults(bench_floating)
 target_link_libraries(bench_floating PRIVATE flapfarm::opt benchmark::benchmark)
 target_compile_definitions(bench_floating PRIVATE FLAPFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_interaction bench_interaction.cc)
+flapfarm_target_defaults(bench_interaction)
+target_link_libraries(bench_interaction PRIVATE flapfarm::hydro Ceres::ceres benchmark::benchmark)
+target_compile_definitions(bench_interaction PRIVATE FLAPFARM_TEST_DATA_DIR="${FLAPFARM_TEST_DATA_DIR}")
