@@ -29,6 +29,7 @@ import time
 # (the BEM), few separations and periods; the report's layout does not depend on the mesh.
 COARSE = {
     "pacwave_resource": [],
+    "array_layout": [],  # coarse as shipped (about 15 s)
     "flap_coefficients": ["flap.panel_size_m=3.0", "sweep.periods_s=[6.0,8.0,10.0,12.0]",
                           "sweep.separations_m=[10.0,33.0,45.0]"],
     "torque_forced": ["flap.panel_size_m=3.0", "torque_forced.separations_m=[10.0,45.0]",

@@ -1,5 +1,6 @@
 # flapfarm_studies: config schema and loader, study runner, report writer; and the flapfarm CLI.
 add_library(flapfarm_studies STATIC
+  array_layout_study.cc
   bem_study.cc
   cli_version.cc
   compare.cc
@@ -7,6 +8,7 @@ add_library(flapfarm_studies STATIC
   design_problem_inputs.cc
   device_config.cc
   device_model.cc
+  interaction_config.cc
   database_export.cc
   loads_config.cc
   mesh_file_config.cc

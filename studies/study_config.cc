@@ -133,6 +133,13 @@ const std::vector<SectionSpec<StudyConfig>>& Sections() {
           "database_export",
           "database files the BEM phase writes for Capytaine, WEC-Sim (BEMIO) and WAMIT users",
           &StudyConfig::database_export, &DatabaseExportConfigOptionTable),
+      MakeSection<StudyConfig, hydro::LayoutOptions>(
+          "layout",
+          "the units of an array (platforms or sea-bed flaps), where they stand, the lease",
+          &StudyConfig::layout, &hydro::LayoutOptionTable),
+      MakeSection<StudyConfig, InteractionConfig>(
+          "interaction", "truncation of the interaction model's partial waves",
+          &StudyConfig::interaction, &InteractionConfigOptionTable),
   };
   return sections;
 }
@@ -174,6 +181,38 @@ int LineOfKey(const toml::table& root, const std::string& dotted) {
   const std::string key = colon == std::string::npos ? "" : error.substr(0, colon);
   const std::string what = colon == std::string::npos ? error : error.substr(colon + 2);
   throw InputError(file, LineOfKey(root, key), key, what);
+}
+
+// What an array_layout study cannot do yet, and the layout itself (BuildArrayLayout: overlapping
+// footprints, minimum spacing, lease), refused here with the key and its line rather than at run
+// time.
+void CheckArrayLayoutStudy(const toml::table& root, const std::string& file,
+                           const StudyConfig& config) {
+  if (config.layout.mount == hydro::UnitMount::kFloatingPlatform) {
+    ThrowRuleBroken(root, file,
+                    "layout.mount: floating platforms are not solved by an array_layout study yet "
+                    "(their six modes couple the flaps of a unit and are not in the interaction "
+                    "model's bodies); use \"fixed_platform\" or \"sea_bed\"");
+  }
+  if (config.device.include_platform) {
+    ThrowRuleBroken(root, file,
+                    "device.include_platform: an array_layout study solves the flaps alone (the "
+                    "fixed platform's hull is not a body of the interaction model yet); set false");
+  }
+  if (root.get("aep") != nullptr && root["aep"].as_table()->get("separations_m") != nullptr) {
+    ThrowRuleBroken(root, file,
+                    "aep.separations_m: not read by an array_layout study (the array is "
+                    "[layout]); remove it");
+  }
+  if (!config.aep.irregular) {
+    ThrowRuleBroken(root, file,
+                    "aep.irregular: an array_layout study computes the irregular AEP; set true");
+  }
+  try {
+    hydro::BuildArrayLayout(config.layout);
+  } catch (const InputError& e) {
+    throw InputError(file, LineOfKey(root, e.key()), e.key(), e.detail());
+  }
 }
 
 // Every separation a study meshes, by the key that gives it (issue 16): each is built and checked
@@ -445,6 +484,8 @@ std::string ToString(StudyKind kind) {
       return "optimise";
     case StudyKind::kOptimumSeparation:
       return "optimum_separation";
+    case StudyKind::kArrayLayout:
+      return "array_layout";
   }
   return "?";
 }
@@ -462,7 +503,8 @@ bool FromString(const std::string& name, StudyKind* kind) {
 std::vector<StudyKind> AllStudyKinds() {
   return {StudyKind::kResource,        StudyKind::kBem,      StudyKind::kTorqueForced,
           StudyKind::kWaveForced,      StudyKind::kHeading,  StudyKind::kAepSeparation,
-          StudyKind::kPlatformMooring, StudyKind::kOptimise, StudyKind::kOptimumSeparation};
+          StudyKind::kPlatformMooring, StudyKind::kOptimise, StudyKind::kOptimumSeparation,
+          StudyKind::kArrayLayout};
 }
 
 bool StudyInfo::IsValid(std::string* error) const {
@@ -568,6 +610,9 @@ std::vector<std::string> SectionsUsedBy(StudyKind kind) {
               "platform_mesh", "device",      "bem",          "dynamics", "optimum_separation",
               "design_space",  "objectives",  "rated_power",  "spectrum", "surrogate",
               "global",        "ipopt",       "motion_limits"};
+    case StudyKind::kArrayLayout:
+      return {"study", "environment", "site",     "spectrum", "flap",   "device",
+              "bem",   "pto",         "dynamics", "aep",      "layout", "interaction"};
   }
   return {"study"};
 }
@@ -687,6 +732,9 @@ StudyConfig LoadStudy(const std::string& path, const std::vector<std::string>& o
     if (name != "study") UsedSection(name).apply(*node.as_table(), path, &config);
   }
 
+  // The layout's footprint checks use the flap of [flap] (its keys are not repeated in [layout]).
+  config.layout.flap_width_m = config.flap.width_m;
+  config.layout.flap_thickness_m = config.flap.thickness_m;
   std::string error;
   for (const std::string& name : used) {
     if (!UsedSection(name).validate(config, &error)) {
@@ -709,6 +757,7 @@ StudyConfig LoadStudy(const std::string& path, const std::vector<std::string>& o
   CheckMooringReach(root, path, used, config);
   CheckPlatformKind(root, path, used, config);
   CheckLayouts(root, path, used, config);
+  if (config.study.kind == StudyKind::kArrayLayout) CheckArrayLayoutStudy(root, path, config);
   for (const auto& [section, node] : root) {
     const std::string name(section.str());
     config.key_lines[name] = LineOf(node);

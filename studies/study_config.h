@@ -21,6 +21,7 @@
 #include "hydro/dynamics/motion_constraints.h"
 #include "hydro/dynamics/pto_settings.h"
 #include "hydro/dynamics/rated_power.h"
+#include "hydro/mesh/array_layout.h"
 #include "hydro/mesh/mesh_generators.h"
 #include "hydro/waves/directional_spreading.h"
 #include "hydro/waves/environment.h"
@@ -33,6 +34,7 @@
 #include "opt/surrogate.h"
 #include "studies/database_export.h"
 #include "studies/device_config.h"
+#include "studies/interaction_config.h"
 #include "studies/loads_config.h"
 #include "studies/mesh_file_config.h"
 #include "studies/optimise_config.h"
@@ -53,7 +55,8 @@ enum class StudyKind {
   kAepSeparation,
   kPlatformMooring,
   kOptimise,
-  kOptimumSeparation
+  kOptimumSeparation,
+  kArrayLayout
 };
 std::string ToString(StudyKind kind);
 bool FromString(const std::string& name, StudyKind* kind);
@@ -107,7 +110,9 @@ struct StudyConfig {
   cost::LcoeOptions lcoe;
   OptimumSeparationConfig optimum_separation;
   DatabaseExportConfig database_export;
-  std::string climate_path;  // resolved path of site.climate
+  hydro::LayoutOptions layout;    // [layout]: the array of an array_layout study
+  InteractionConfig interaction;  // [interaction]: partial-wave truncation
+  std::string climate_path;       // resolved path of site.climate
   // The bodies of flap_mesh.file and platform_mesh.file, imported and checked by LoadStudy
   // (empty names and no panels when the generated bodies are used).
   hydro::Body flap_body, platform_body;

@@ -7,6 +7,7 @@
 #include "base/block_runner.h"
 #include "base/error.h"
 #include "base/version.h"
+#include "studies/array_layout_study.h"
 #include "studies/bem_study.h"
 #include "studies/optimise_study.h"
 #include "studies/optimum_separation_study.h"
@@ -66,6 +67,9 @@ Report BuildStudyReport(const StudyConfig& config, const ProgressCallback& progr
       break;
     case StudyKind::kOptimumSeparation:
       report = OptimumSeparationReport(config, progress);
+      break;
+    case StudyKind::kArrayLayout:
+      report = ArrayLayoutReport(config, progress);
       break;
   }
   AddProvenance(config, &report);

@@ -113,10 +113,6 @@ const OptionTable<LayoutOptions>& LayoutOptionTable() {
       DoubleListOption<O>("unit_heading_list_deg", "deg",
                           "explicit: each unit's axis from +x (empty: all 0)",
                           &O::unit_heading_list_deg, -360.0, 360.0, true),
-      DoubleOption<O>("flap_width_m", "m", "flap footprint across its axis, for the checks",
-                      &O::flap_width_m, 0.01, 1000.0),
-      DoubleOption<O>("flap_thickness_m", "m", "flap footprint along its axis, for the checks",
-                      &O::flap_thickness_m, 0.01, 100.0),
       DoubleOption<O>("min_flap_spacing_m", "m",
                       "smallest centre distance between flaps of different units (0: no overlap "
                       "only)",

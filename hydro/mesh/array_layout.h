@@ -49,7 +49,8 @@ struct LayoutOptions {
   std::vector<double> unit_x_m;
   std::vector<double> unit_y_m;
   std::vector<double> unit_heading_list_deg;
-  // The flap's plan footprint for the checks: width across its axis and thickness along it.
+  // The flap's plan footprint for the checks: width across its axis and thickness along it. Not
+  // in the option table: a study copies them from [flap] (one key, one place).
   double flap_width_m = 18.0;     // [m] the seed's flap (DESIGN.md)
   double flap_thickness_m = 1.8;  // [m]
   // Smallest centre distance between flaps of different units [m] (0: only no overlap).
