@@ -5,6 +5,7 @@ add_library(flapfarm_opt STATIC
   floating_surrogate.cc
   floating_system_loads.cc
   ipopt_driver.cc
+  layout_problem.cc
   nlopt_driver.cc
   nlp_problem.cc
   objectives.cc

@@ -17,6 +17,8 @@
 #include "hydro/waves/climate.h"
 #include "hydro/waves/climate_io.h"
 #include "hydro/waves/spectrum.h"
+#include "opt/ipopt_driver.h"
+#include "opt/layout_problem.h"
 #include "studies/device_model.h"
 
 namespace flapfarm::studies {
@@ -169,6 +171,161 @@ std::string LayoutSvg(const hydro::ArrayLayout& layout, const hydro::LayoutOptio
   return s.str();
 }
 
+// The layout optimisation of [layout_optimise]: Ipopt from each start, the best converged
+// optimum against the [layout] one (AEP e_line [Wh] at the configured PTO).
+void AddLayoutOptimisation(const StudyConfig& config, const hydro::ArrayLayout& line,
+                           const std::vector<hydro::BodyCharacteristics>& flap,
+                           const std::vector<double>& omegas, const hydro::OccurrenceTable& table,
+                           const hydro::FlapArray& one,
+                           const std::vector<hydro::SystemCoefficients<double>>& single_grid,
+                           double heading, double e_single, double e_line,
+                           const ProgressCallback& progress, Report* r) {
+  const LayoutOptimiseConfig& lo = config.layout_optimise;
+  opt::LayoutProblemInputs in;
+  in.flap_at_omega = flap;
+  in.heading_rad = heading;
+  for (int i = 0; i < table.HsCount(); ++i) {
+    for (int j = 0; j < table.TeCount(); ++j) {
+      const double f = table.At(0, i, j);
+      if (!(f > 0.0)) continue;
+      in.sea_states.push_back({f, hydro::WaveSpectrum::FromEnergyPeriod(
+                                      config.spectrum, table.hs.centres[i], table.te.centres[j])
+                                      .Density(omegas)});
+    }
+  }
+  in.one_flap = one;
+  in.environment = config.environment;
+  in.dynamics = config.dynamics;
+  in.start = line;
+  in.rules = config.layout;
+  in.pto_min_n_m_s_rad = lo.pto_min_n_m_s_rad;
+  in.pto_max_n_m_s_rad = lo.pto_max_n_m_s_rad;
+  in.aep_scale_wh = e_line;
+  const opt::LayoutAepProblem problem(in);
+  const auto& lx = config.layout.lease_x_m;
+  const double x_lo = *std::min_element(lx.begin(), lx.end());
+  const double x_hi = *std::max_element(lx.begin(), lx.end());
+  const int n = static_cast<int>(line.flaps.size());
+  ReportTable runs{
+      "layout_optimisation",
+      "Ipopt (exact gradients) from each start: start 0 is the [layout] layout, start "
+      "k moves alternate units along the waves by k x " +
+          FormatNumber(lo.stagger_step_m) + " m",
+      {"start", "status", "iterations", "evaluations", "aep_gwh", "pto_damping_n_m_s_rad",
+       "max_constraint_violation", "layout_check", "wall_time_s"},
+      {}};
+  runs.open = true;
+  int best = -1;
+  double best_aep = -1.0, best_pto = 0.0;
+  hydro::ArrayLayout best_layout;
+  std::vector<double> best_flap_wh;
+  for (int k = 0; k < lo.starts; ++k) {
+    if (progress) progress({k, lo.starts, "layout optimisation start " + std::to_string(k)});
+    hydro::ArrayLayout s = line;
+    for (size_t u = 0; u < s.units.size(); ++u) {
+      const double shift = (u % 2 == 0 ? 1.0 : -1.0) * k * lo.stagger_step_m;
+      s.units[u].x_m = std::clamp(line.units[u].x_m + shift, x_lo, x_hi);
+    }
+    const opt::SolverSummary sum = opt::SolveWithIpopt(
+        problem, problem.Variables(s, config.pto.damping_n_m_s_rad), config.global.ipopt);
+    std::vector<double> flap_wh;
+    double aep = NAN;
+    if (sum.x.size() == problem.VariableCount() && problem.FlapEnergies(sum.x, &flap_wh)) {
+      aep = 0.0;
+      for (double e : flap_wh) aep += e;
+    }
+    std::string check = "ok";
+    hydro::ArrayLayout at = line;
+    if (sum.x.size() == problem.VariableCount()) {
+      at = problem.LayoutAt(sum.x);
+      try {
+        hydro::CheckArrayLayout(at, config.layout);
+      } catch (const InputError& e) {
+        check = e.detail();
+      }
+    } else {
+      check = "no final point";
+    }
+    runs.rows.push_back(
+        {std::to_string(k), sum.status, std::to_string(sum.iterations),
+         std::to_string(sum.evaluations), std::isfinite(aep) ? FormatNumber(aep / 1e9, 6) : "-",
+         sum.x.size() ? FormatNumber(problem.PtoAt(sum.x), 6) : "-",
+         FormatNumber(sum.max_constraint_violation, 3), check, FormatNumber(sum.wall_time_s, 3)});
+    if (sum.success && check == "ok" && std::isfinite(aep) && aep > best_aep) {
+      best = k;
+      best_aep = aep;
+      best_pto = problem.PtoAt(sum.x);
+      best_layout = at;
+      best_flap_wh = flap_wh;
+    }
+  }
+  r->tables.push_back(runs);
+  if (best < 0) {
+    std::string all;
+    for (const auto& row : runs.rows) all += " " + row[1] + " (" + row[8] + ")";
+    throw std::runtime_error("the layout optimisation converged from none of its " +
+                             std::to_string(lo.starts) +
+                             " starts to a layout that passes the layout checks; statuses:" + all);
+  }
+  // q of the optimum against the isolated flap with the optimum's PTO; the [layout] layout with
+  // that PTO too, so the gain of the positions is apart from the gain of the PTO.
+  hydro::FlapArray one_best = one;
+  one_best.pto[0].damping_n_m_s_rad = best_pto;
+  const double e_single_best =
+      AnnualEnergyOverClimate(single_grid, omegas,
+                              hydro::FixedPlatformMechanics<double>(one_best, config.environment),
+                              table, config, "isolated flap at the optimum's PTO")
+          .flap_wh[0];
+  std::vector<double> line_wh;
+  if (!problem.FlapEnergies(problem.Variables(line, best_pto), &line_wh)) {
+    throw std::runtime_error("the [layout] layout with the optimum's PTO failed to solve");
+  }
+  double e_line_best = 0.0;
+  for (double e : line_wh) e_line_best += e;
+  const double q_best = hydro::InteractionFactor(best_aep, e_single_best, n);
+  r->headlines.push_back(
+      {"optimised_aep_gwh", best_aep / 1e9, "GWh", "array AEP of the best optimised layout"});
+  r->headlines.push_back(
+      {"optimised_q_array", q_best, "-", "q-factor of the best optimised layout"});
+  r->headlines.push_back({"optimised_gain_percent", 100.0 * (best_aep / e_line - 1.0), "%",
+                          "optimised AEP over the [layout] layout's (its PTO as configured)"});
+  r->headlines.push_back({"optimised_layout_gain_percent", 100.0 * (best_aep / e_line_best - 1.0),
+                          "%",
+                          "optimised AEP over the [layout] layout's with the optimum's PTO (the "
+                          "gain of the positions alone)"});
+  r->headlines.push_back({"optimised_single_flap_aep_gwh", e_single_best / 1e9, "GWh",
+                          "isolated flap's AEP with the optimum's PTO (q's reference)", false});
+  r->headlines.push_back({"optimised_pto_damping_n_m_s_rad", best_pto, "N m s/rad",
+                          "PTO damping of every flap at the optimum", false});
+  r->headlines.push_back({"optimised_best_start", static_cast<double>(best), "-",
+                          "start that reached the best optimum", false});
+  ReportTable units{"optimised_units",
+                    "Units of the best optimised layout (start " + std::to_string(best) + ")",
+                    {"unit", "x_m", "y_m", "aep_mwh"},
+                    {}};
+  for (size_t u = 0; u < best_layout.units.size(); ++u) {
+    double e = 0.0;
+    for (int k = 0; k < n; ++k) {
+      if (best_layout.flaps[k].unit == static_cast<int>(u)) e += best_flap_wh[k];
+    }
+    units.rows.push_back({std::to_string(u), FormatNumber(best_layout.units[u].x_m, 6),
+                          FormatNumber(best_layout.units[u].y_m, 6), FormatNumber(e / 1e6, 6)});
+  }
+  r->tables.push_back(units);
+  std::vector<double> q(n);
+  for (int k = 0; k < n; ++k) q[k] = best_flap_wh[k] / e_single_best;
+  r->figures.push_back({"optimised_layout",
+                        "The best optimised layout in plan, flaps coloured by q-factor",
+                        LayoutSvg(best_layout, config.layout, q, heading)});
+  r->notes.push_back(
+      "Layout optimisation: Ipopt over the units' positions and one PTO damping for every flap "
+      "(bounds " +
+      FormatNumber(lo.pto_min_n_m_s_rad) + "-" + FormatNumber(lo.pto_max_n_m_s_rad) +
+      " N m s/rad), with exact gradients (ceres::Jet through the interaction model's implicit "
+      "differentiation and the system model), subject to the lease polygon, no overlapping "
+      "footprints and the minimum flap spacing; unit headings fixed. A local method: the "
+      "optimum is the best of the starts, not a proven global one.");
+}
 }  // namespace
 
 Report ArrayLayoutReport(const StudyConfig& config, const ProgressCallback& progress) {
@@ -332,6 +489,10 @@ Report ArrayLayoutReport(const StudyConfig& config, const ProgressCallback& prog
     r.warnings.push_back(std::to_string(array.max_iteration_bins + single.max_iteration_bins) +
                          " sea-state bins did not bring the drag linearisation within its "
                          "tolerance; their power is still counted.");
+  }
+  if (config.layout_optimise.starts > 0) {
+    AddLayoutOptimisation(config, layout, flap, omegas, table, one, single_grid, heading, e_single,
+                          e_array, progress, &r);
   }
   r.notes.push_back(
       "The flap's characteristics are recomputed on every run (they are not in the "

@@ -22,6 +22,19 @@ struct InteractionConfig {
 };
 const OptionTable<InteractionConfig>& InteractionConfigOptionTable();
 
+// [layout_optimise]: the array_layout study's layout optimisation (opt/layout_problem.h): Ipopt
+// ([ipopt]) over the units' positions and one PTO damping for every flap, from `starts` starting
+// layouts: the [layout] one, then start k with unit u moved along the waves by
+// (-1)^u k stagger_step_m (clipped to the lease's bounding box). starts = 0: no optimisation.
+struct LayoutOptimiseConfig {
+  int starts = 0;
+  double stagger_step_m = 40.0;      // [m]
+  double pto_min_n_m_s_rad = 1.0e6;  // [N m s/rad]
+  double pto_max_n_m_s_rad = 5.0e7;  // [N m s/rad]
+  bool IsValid(std::string* error) const;
+};
+const OptionTable<LayoutOptimiseConfig>& LayoutOptimiseConfigOptionTable();
+
 }  // namespace flapfarm::studies
 
 #endif  // FLAPFARM_STUDIES_INTERACTION_CONFIG_H_

@@ -140,6 +140,10 @@ const std::vector<SectionSpec<StudyConfig>>& Sections() {
       MakeSection<StudyConfig, InteractionConfig>(
           "interaction", "truncation of the interaction model's partial waves",
           &StudyConfig::interaction, &InteractionConfigOptionTable),
+      MakeSection<StudyConfig, LayoutOptimiseConfig>(
+          "layout_optimise",
+          "layout optimisation of an array_layout study (Ipopt, exact gradients)",
+          &StudyConfig::layout_optimise, &LayoutOptimiseConfigOptionTable),
   };
   return sections;
 }
@@ -611,8 +615,9 @@ std::vector<std::string> SectionsUsedBy(StudyKind kind) {
               "design_space",  "objectives",  "rated_power",  "spectrum", "surrogate",
               "global",        "ipopt",       "motion_limits"};
     case StudyKind::kArrayLayout:
-      return {"study", "environment", "site",     "spectrum", "flap",   "device",
-              "bem",   "pto",         "dynamics", "aep",      "layout", "interaction"};
+      return {
+          "study", "environment", "site", "spectrum", "flap",        "device",          "bem",
+          "pto",   "dynamics",    "aep",  "layout",   "interaction", "layout_optimise", "ipopt"};
   }
   return {"study"};
 }

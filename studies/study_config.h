@@ -112,7 +112,8 @@ struct StudyConfig {
   DatabaseExportConfig database_export;
   hydro::LayoutOptions layout;    // [layout]: the array of an array_layout study
   InteractionConfig interaction;  // [interaction]: partial-wave truncation
-  std::string climate_path;       // resolved path of site.climate
+  LayoutOptimiseConfig layout_optimise;
+  std::string climate_path;  // resolved path of site.climate
   // The bodies of flap_mesh.file and platform_mesh.file, imported and checked by LoadStudy
   // (empty names and no panels when the generated bodies are used).
   hydro::Body flap_body, platform_body;
