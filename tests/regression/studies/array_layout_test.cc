@@ -1,7 +1,7 @@
 // studies/array_layout.toml (issue 14) through the CLI: its headline AEP and q-factors pinned
 // against golden values; one dual-flap platform from the interaction model against the same pair
 // from the full BEM (the aep_separation study); bad layouts refused at validate time naming the
-// key and its line.
+// key and its line; the coarse layout optimisation's optimum pinned.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,6 +72,44 @@ TEST(ArrayLayoutStudy, OnePlatformFromTheInteractionModelMatchesTheFullBemPair) 
   const double q_bem =
       Headline(bem, "irregular_full_gwh_d45m") / (2.0 * Headline(bem, "single_irregular_full_gwh"));
   EXPECT_NEAR(Headline(interaction, "q_array"), q_bem, 0.1 * std::abs(1.0 - q_bem));
+}
+
+// The layout optimisation at a coarse setting: two dual-flap platforms, partial waves to order 3
+// with 1 evanescent mode, 10 frequencies, Ipopt from two starts (the line and the staggered one).
+constexpr char kCoarseOptimisation[] =
+    " --set layout.units=2 --set interaction.max_order=3 --set interaction.evanescent_modes=1"
+    " --set aep.irregular_frequencies=10 --set layout_optimise.starts=2"
+    " --set ipopt.max_iterations=60 --set ipopt.tolerance=1e-6";
+
+TEST(ArrayLayoutStudy, CoarseLayoutOptimisationPinsItsOptimum) {
+  // Golden values: flapfarm 599d593 at kCoarseOptimisation, 2026-12-24: the staggered start
+  // reaches units at (+-50.664, -+47.777) m, PTO 3.6414e7 N m s/rad, AEP 3.60732 GWh, 1.912 % above
+  // the line (units at y = +-75 m) with the same PTO; the line start stops at a lower optimum
+  // (3.55802 GWh). Ipopt stops at a relative 1e-6 of the scaled objective; the AEP is flat at
+  // the optimum, so the positions move by far more than the AEP under a small change: 2 m on the
+  // positions, 2 % on the PTO, 0.5 % on the AEP and 0.2 points on the gain.
+  constexpr double kPositionTolerance = 2.0;  // [m]
+  constexpr double kPtoRelTolerance = 0.02;
+  constexpr double kGainTolerance = 0.2;  // [percentage points]
+  const fs::path out = Scratch("array_layout_optimise");
+  const CliResult r =
+      RunCli("run " + Study("array_layout.toml") + " --out " + out.string() + kCoarseOptimisation);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NEAR(Headline(out, "optimised_aep_gwh") / 3.60732, 1.0, kAepRelTolerance);
+  EXPECT_NEAR(Headline(out, "optimised_pto_damping_n_m_s_rad") / 3.64145e7, 1.0, kPtoRelTolerance);
+  EXPECT_NEAR(Headline(out, "optimised_layout_gain_percent"), 1.912, kGainTolerance);
+  EXPECT_GT(Headline(out, "optimised_layout_gain_percent"), 0.0);
+  std::ifstream units(out / "optimised_units.csv");
+  std::string line;
+  std::getline(units, line);
+  ASSERT_EQ(line, "unit,x_m,y_m,aep_mwh");
+  const double golden[2][2] = {{50.664, -47.7768}, {-50.664, 47.7768}};
+  for (int u = 0; u < 2; ++u) {
+    ASSERT_TRUE(std::getline(units, line)) << "unit " << u;
+    const size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
+    EXPECT_NEAR(std::stod(line.substr(a + 1, b - a - 1)), golden[u][0], kPositionTolerance) << line;
+    EXPECT_NEAR(std::stod(line.substr(b + 1, c - b - 1)), golden[u][1], kPositionTolerance) << line;
+  }
 }
 
 // A study file with `layout` as its [layout] section; the bad key is on line 11 or 13.
