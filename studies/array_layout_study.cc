@@ -178,8 +178,8 @@ void AddLayoutOptimisation(const StudyConfig& config, const hydro::ArrayLayout& 
                            const std::vector<double>& omegas, const hydro::OccurrenceTable& table,
                            const hydro::FlapArray& one,
                            const std::vector<hydro::SystemCoefficients<double>>& single_grid,
-                           double heading, double e_single, double e_line,
-                           const ProgressCallback& progress, Report* r) {
+                           double heading, double e_line, const ProgressCallback& progress,
+                           Report* r) {
   const LayoutOptimiseConfig& lo = config.layout_optimise;
   opt::LayoutProblemInputs in;
   in.flap_at_omega = flap;
@@ -261,11 +261,15 @@ void AddLayoutOptimisation(const StudyConfig& config, const hydro::ArrayLayout& 
   }
   r->tables.push_back(runs);
   if (best < 0) {
+    // No optimum to report: the table of starts says how each ended; the headlines stay those of
+    // the [layout] layout.
     std::string all;
-    for (const auto& row : runs.rows) all += " " + row[1] + " (" + row[8] + ")";
-    throw std::runtime_error("the layout optimisation converged from none of its " +
-                             std::to_string(lo.starts) +
-                             " starts to a layout that passes the layout checks; statuses:" + all);
+    for (const auto& row : runs.rows) all += " " + row[1] + " (" + row[7] + ")";
+    r->warnings.push_back("The layout optimisation converged from none of its " +
+                          std::to_string(lo.starts) +
+                          " starts to a layout that passes the layout checks (statuses:" + all +
+                          "); raise ipopt.max_iterations or loosen ipopt.tolerance.");
+    return;
   }
   // q of the optimum against the isolated flap with the optimum's PTO; the [layout] layout with
   // that PTO too, so the gain of the positions is apart from the gain of the PTO.
@@ -491,8 +495,8 @@ Report ArrayLayoutReport(const StudyConfig& config, const ProgressCallback& prog
                          "tolerance; their power is still counted.");
   }
   if (config.layout_optimise.starts > 0) {
-    AddLayoutOptimisation(config, layout, flap, omegas, table, one, single_grid, heading, e_single,
-                          e_array, progress, &r);
+    AddLayoutOptimisation(config, layout, flap, omegas, table, one, single_grid, heading, e_array,
+                          progress, &r);
   }
   r.notes.push_back(
       "The flap's characteristics are recomputed on every run (they are not in the "
