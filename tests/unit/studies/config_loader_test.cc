@@ -236,6 +236,21 @@ TEST(OptimumSeparationConfig, DefaultsAreValid) {
       << error;
 }
 
+TEST(ArrayLayoutConfig, DefaultsAreValid) {
+  std::string error;
+  EXPECT_TRUE(InteractionConfig{}.IsValid(&error)) << error;
+  EXPECT_TRUE(LayoutOptimiseConfig{}.IsValid(&error)) << error;
+}
+
+TEST(ArrayLayoutConfig, PtoBoundsOutOfOrderAreRefusedNamingTheKey) {
+  LayoutOptimiseConfig c;
+  c.pto_min_n_m_s_rad = 2e7;
+  c.pto_max_n_m_s_rad = 1e7;
+  std::string error;
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_EQ(error.rfind("layout_optimise.pto_max_n_m_s_rad: ", 0), 0u) << error;
+}
+
 TEST(OptimumSeparationStudy, LoadsAndResolvesEverySiteWithItsLine) {
   const auto config = LoadStudy(SeparationStudy(
       "sep_ok.toml", "site_climates = [\n  \"pacwave_south\",\n  \"wets_hawaii\",\n]\n"));
