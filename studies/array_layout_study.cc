@@ -114,17 +114,21 @@ std::string LayoutSvg(const hydro::ArrayLayout& layout, const hydro::LayoutOptio
   x1 += pad;
   y0 -= pad;
   y1 += pad;
-  constexpr double kWidthPx = 640.0;
-  const double scale = kWidthPx / (x1 - x0);
-  const double height_px = std::max(200.0, (y1 - y0) * scale);
+  // The plan at one scale in x and y, fitted into at most kMaxWidthPx x kMaxHeightPx; the text
+  // below needs kMinWidthPx.
+  constexpr double kMaxWidthPx = 640.0, kMaxHeightPx = 560.0, kMinWidthPx = 520.0;
+  const double scale = std::min(kMaxWidthPx / (x1 - x0), kMaxHeightPx / (y1 - y0));
+  const double plan_width_px = (x1 - x0) * scale;
+  const double width_px = std::max(kMinWidthPx, plan_width_px);
+  const double height_px = (y1 - y0) * scale;
   // y up in the plan: SVG y runs down.
-  auto px = [&](double x) { return (x - x0) * scale; };
+  auto px = [&](double x) { return (x - x0) * scale; };  // the plan at the left
   auto py = [&](double y) { return height_px - (y - y0) * scale; };
   std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidthPx << "\" height=\""
-    << height_px + 40 << "\" viewBox=\"0 0 " << kWidthPx << " " << height_px + 40
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width_px << "\" height=\""
+    << height_px + 40 << "\" viewBox=\"0 0 " << width_px << " " << height_px + 40
     << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
-  s << "<rect x=\"0\" y=\"0\" width=\"" << kWidthPx << "\" height=\"" << height_px
+  s << "<rect x=\"0\" y=\"0\" width=\"" << width_px << "\" height=\"" << height_px
     << "\" fill=\"#eef5fb\"/>\n";
   if (!o.lease_x_m.empty()) {
     s << "<polygon fill=\"none\" stroke=\"#555\" stroke-dasharray=\"6 4\" points=\"";
@@ -154,12 +158,12 @@ std::string LayoutSvg(const hydro::ArrayLayout& layout, const hydro::LayoutOptio
       << "</text>\n";
   }
   // Wave direction arrow in the top-left corner.
-  const double ax = 40, ay = 40, len = 28;
+  const double ax = width_px - 45, ay = 30, len = 28;  // top right, over the plan's padding
   const double bx = ax + len * std::cos(wave_heading_rad),
                by = ay - len * std::sin(wave_heading_rad);
   s << "<line x1=\"" << ax << "\" y1=\"" << ay << "\" x2=\"" << bx << "\" y2=\"" << by
     << "\" stroke=\"#036\" stroke-width=\"2\"/><circle cx=\"" << bx << "\" cy=\"" << by
-    << "\" r=\"3\" fill=\"#036\"/><text x=\"" << ax - 30 << "\" y=\"" << ay + 22
+    << "\" r=\"3\" fill=\"#036\"/><text x=\"" << ax - 5 << "\" y=\"" << ay + 22
     << "\">waves</text>\n";
   s << "<text x=\"8\" y=\"" << height_px + 16 << "\">x from " << FormatNumber(x0, 4) << " to "
     << FormatNumber(x1, 4) << " m, y from " << FormatNumber(y0, 4) << " to " << FormatNumber(y1, 4)
