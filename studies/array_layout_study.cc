@@ -20,6 +20,7 @@
 #include "opt/ipopt_driver.h"
 #include "opt/layout_problem.h"
 #include "studies/device_model.h"
+#include "studies/svg_plot.h"
 
 namespace flapfarm::studies {
 namespace {
@@ -460,10 +461,62 @@ Report ArrayLayoutReport(const StudyConfig& config, const ProgressCallback& prog
                              FormatNumber(layout.units[u].y_m), FormatNumber(e / 1e6, 6),
                              FormatNumber(hydro::InteractionFactor(e, e_single, count), 6)});
   }
-  r.tables = {per_flap, per_unit};
+  // q against period in regular waves of kRegularAmplitude, from the same coefficients: where
+  // the array gains and loses over the isolated flap.
+  constexpr double kRegularAmplitude = 1.0;  // [m] (H = 2 m)
+  ReportTable q_period{"q_against_period",
+                       "q-factor against period in regular waves of amplitude " +
+                           FormatNumber(kRegularAmplitude) +
+                           " m (the array, and its lowest and highest flap)",
+                       {"period_s", "q_array", "q_flap_min", "q_flap_max"},
+                       {}};
+  LineSeries q_line{"array", {}, {}}, q_lo_line{"lowest flap", {}, {}},
+      q_hi_line{"highest flap", {}, {}};
+  {
+    const hydro::SystemMechanics<double> m_all =
+        hydro::FixedPlatformMechanics<double>(all, config.environment);
+    const hydro::SystemMechanics<double> m_one =
+        hydro::FixedPlatformMechanics<double>(one, config.environment);
+    for (size_t w = omegas.size(); w-- > 0;) {
+      hydro::SystemSolution<double> sa, so;
+      std::vector<double> ka, ko;
+      const auto ra = hydro::SolveRegularSystem(array_grid[w], m_all, kRegularAmplitude, {},
+                                                config.dynamics, &sa, &ka);
+      const auto ro = hydro::SolveRegularSystem(single_grid[w], m_one, kRegularAmplitude, {},
+                                                config.dynamics, &so, &ko);
+      if (ra.termination == hydro::DynamicsTermination::kNumericalFailure ||
+          ro.termination == hydro::DynamicsTermination::kNumericalFailure ||
+          !(so.absorbed_power_w[0] > 0.0)) {
+        continue;  // not reported: a period whose response failed has no q
+      }
+      double sum = 0.0, lo = 1e300, hi = -1e300;
+      for (double p : sa.absorbed_power_w) {
+        sum += p;
+        lo = std::min(lo, p / so.absorbed_power_w[0]);
+        hi = std::max(hi, p / so.absorbed_power_w[0]);
+      }
+      const double period = 2 * M_PI / omegas[w];
+      const double qa = sum / (n * so.absorbed_power_w[0]);
+      q_period.rows.push_back(
+          {FormatNumber(period, 5), FormatNumber(qa, 6), FormatNumber(lo, 6), FormatNumber(hi, 6)});
+      q_line.x.push_back(period);
+      q_line.y.push_back(qa);
+      q_lo_line.x.push_back(period);
+      q_lo_line.y.push_back(lo);
+      q_hi_line.x.push_back(period);
+      q_hi_line.y.push_back(hi);
+    }
+  }
+  r.tables = {per_flap, per_unit, q_period};
   r.figures.push_back({"layout", "The layout in plan, flaps coloured by q-factor",
                        LayoutSvg(layout, config.layout, q, heading)});
   r.headline_figure = "layout";
+  r.figures.push_back({"q_against_period", "q-factor against period in regular waves",
+                       LinePlotSvg({"q-factor against period (regular waves, amplitude " +
+                                        FormatNumber(kRegularAmplitude) + " m)",
+                                    "period T [s]",
+                                    "q [-]",
+                                    {q_line, q_lo_line, q_hi_line}})});
 
   r.notes.push_back(
       "Interaction model (Kagemoto & Yue 1986) built from flapfarm's BEM: the flap's diffraction "
