@@ -677,6 +677,7 @@ BemSummary SolveFrequencyImpl(const Mesh& mesh, const std::vector<Mode>& modes,
     bo.gmres_tolerance = options.gmres_tolerance;
     bo.gmres_max_iterations = options.gmres_max_iterations;
     bo.threads = threads;
+    bo.single_precision_preconditioner = options.mixed_precision_lu;
     Eigen::setNbThreads(threads);
     const BlockSolverSummary bs =
         SolveBlockSystem(panels, panel_body, *green, io, &copies, rhs, bo,

@@ -185,7 +185,7 @@ BlockSolverSummary SolveBlockSystem(const std::vector<const Panel*>& panels,
       AddRankinePart(cache->s[slot], threads, &s);
       AddRankinePart(cache->d[slot], threads, &d);
     }
-    if (!blocks.lu[o].Compute(d, false, threads)) {
+    if (!blocks.lu[o].Compute(d, options.single_precision_preconditioner, threads)) {
       summary.message =
           "the diagonal block of body " + std::to_string(body_ids[o]) + " is singular";
       summary.reciprocal_condition = 0.0;

@@ -26,6 +26,10 @@ struct BlockSolverOptions {
   double gmres_tolerance = 1e-9;  // [-] relative residual of every right-hand side
   int gmres_max_iterations = 300;
   int threads = 1;  // OpenMP threads for the blocks' assembly and products
+  // Factorise the diagonal blocks (the preconditioner) in single precision ([bem]
+  // mixed_precision_lu): GMRES iterates to gmres_tolerance whatever the preconditioner's
+  // precision, and the factorisation costs about half.
+  bool single_precision_preconditioner = false;
 };
 
 struct BlockSolverSummary {
