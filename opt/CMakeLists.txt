@@ -2,6 +2,7 @@
 add_library(flapfarm_opt STATIC
   dependency_versions.cc
   design_space.cc
+  floating_design_problem.cc
   floating_surrogate.cc
   floating_system_loads.cc
   ipopt_driver.cc

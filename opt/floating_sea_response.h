@@ -31,6 +31,7 @@
 
 #include "hydro/dynamics/drag_linearisation.h"
 #include "hydro/dynamics/dynamics_options.h"
+#include "hydro/dynamics/rated_power.h"
 #include "hydro/dynamics/system_model.h"
 #include "hydro/waves/spectrum.h"
 #include "opt/jet_traits.h"
@@ -69,19 +70,23 @@ struct FloatingSeaResponse {
 };
 
 // (B33, B35, B55) of the pontoon's drag implied by `solutions` (system order: N flaps first, then
-// surge .. yaw).
+// surge .. yaw). `length` (optional): the pontoon's length as T (its value must be p.length_m),
+// for a derivative through the length (it grows with the separation); null: p.length_m.
 template <typename T>
 std::array<T, 3> PontoonDamping(const PontoonDrag& p, int n, const std::vector<double>& weight,
                                 const std::vector<double>& density,
                                 const std::vector<double>& omega,
-                                const std::vector<hydro::SystemSolution<T>>& solutions) {
+                                const std::vector<hydro::SystemSolution<T>>& solutions,
+                                const T* length = nullptr) {
   using std::sqrt;
   std::array<T, 3> b{T(0.0), T(0.0), T(0.0)};
-  const double dx = p.length_m / kPontoonStrips;
-  const double c = hydro::kStochasticLinearisationFactor * 0.5 * p.rho_kg_m3 * p.drag_coefficient *
-                   p.width_m * dx;
+  const T l = length != nullptr ? *length : T(p.length_m);
+  const T dx = l / double(kPontoonStrips);
+  const T c =
+      (hydro::kStochasticLinearisationFactor * 0.5 * p.rho_kg_m3 * p.drag_coefficient * p.width_m) *
+      dx;
   for (int j = 0; j < kPontoonStrips; ++j) {
-    const double x = -0.5 * p.length_m + (j + 0.5) * dx;
+    const T x = -0.5 * l + (j + 0.5) * dx;
     T var(0.0);
     for (size_t k = 0; k < solutions.size(); ++k) {
       const hydro::Complex<T> w =
@@ -223,7 +228,8 @@ bool ImpliedFixedPoint(const std::vector<hydro::SystemCoefficients<S>>& grid,
                        const std::vector<double>& omega, const std::vector<double>& weight,
                        const PontoonDrag& drag, const FixedPointLayout& layout,
                        const std::vector<S>& z, std::vector<hydro::SystemSolution<S>>* solutions,
-                       std::vector<S>* implied, bool amplitudes_only = true) {
+                       std::vector<S>* implied, bool amplitudes_only = true,
+                       const S* pontoon_length = nullptr) {
   const int n = mech.flap_count, m = mech.ModeCount();
   std::vector<S> kappa(n, S(0.0));
   std::array<S, 3> b{S(0.0), S(0.0), S(0.0)};
@@ -258,7 +264,8 @@ bool ImpliedFixedPoint(const std::vector<hydro::SystemCoefficients<S>>& grid,
     }
   }
   if (layout.pontoon) {
-    const std::array<S, 3> p = PontoonDamping(drag, n, weight, density, omega, *solutions);
+    const std::array<S, 3> p =
+        PontoonDamping(drag, n, weight, density, omega, *solutions, pontoon_length);
     for (int q = 0; q < 3; ++q) implied->push_back(p[q]);
   }
   return true;
@@ -274,14 +281,18 @@ using FixedPointJet = ceres::Jet<double, kMaxFixedPointVariables>;
 // pontoon's (the outer fixed point, b <- (b + b_implied) / 2 after the first step, which settles
 // the resonant case b_implied ~ 1 / b in a few steps). `weight`: TrapezoidWeights(omega). For a
 // T with derivatives (ceres::Jet) the fixed points are differentiated by the implicit-function
-// theorem at the converged point (the file comment).
+// theorem at the converged point (the file comment). `pontoon_length` (optional): the pontoon's
+// length as T, value drag.length_m (checked), so its derivative (in the separation) enters dG/dx.
 template <typename T>
 FloatingSeaResponse<T> RespondInSea(const std::vector<hydro::SystemCoefficients<T>>& grid,
                                     const hydro::SystemMechanics<T>& mech,
                                     const hydro::WaveSpectrum& spectrum,
                                     const std::vector<double>& omega,
                                     const hydro::DynamicsOptions& dynamics, const PontoonDrag& drag,
-                                    const std::vector<double>& weight) {
+                                    const std::vector<double>& weight,
+                                    const T* pontoon_length = nullptr) {
+  FLAPFARM_CHECK_MSG(pontoon_length == nullptr || hydro::ValueOf(*pontoon_length) == drag.length_m,
+                     "RespondInSea: pontoon_length's value must be drag.length_m");
   if constexpr (!hydro::ScalarTraits<T>::kHasDerivatives) {
     return internal::RespondByIteration(grid, mech, spectrum, omega, dynamics, drag, weight);
   } else {
@@ -335,7 +346,7 @@ FloatingSeaResponse<T> RespondInSea(const std::vector<hydro::SystemCoefficients<
       std::vector<hydro::SystemSolution<T>> st;
       std::vector<T> gt;
       if (!internal::ImpliedFixedPoint(grid, mech, r.density, omega, weight, drag, layout, z, &st,
-                                       &gt)) {
+                                       &gt, true, pontoon_length)) {
         return failed("singular response in dG/dx");
       }
       const int nx = static_cast<int>(gt[0].v.size());
@@ -349,7 +360,7 @@ FloatingSeaResponse<T> RespondInSea(const std::vector<hydro::SystemCoefficients<
     // 4. The response on T at z* with its derivative.
     std::vector<T> implied;
     if (!internal::ImpliedFixedPoint(grid, mech, r.density, omega, weight, drag, layout, z,
-                                     &r.solutions, &implied, false)) {
+                                     &r.solutions, &implied, false, pontoon_length)) {
       return failed("singular final response");
     }
     int k = layout.kappa ? layout.flaps : 0;
@@ -359,29 +370,32 @@ FloatingSeaResponse<T> RespondInSea(const std::vector<hydro::SystemCoefficients<
   }
 }
 
-// Mean absorbed power of all flaps [W] in the sea state of `r`.
+// Mean absorbed power of all flaps [W] in the sea state of `r`; with `rated` (optional) each
+// flap's power capped by hydro::CapPower first.
 template <typename T>
 T MeanAbsorbedPower(const FloatingSeaResponse<T>& r, const hydro::SystemMechanics<T>& mech,
-                    const std::vector<double>& weight, const std::vector<double>& omega) {
+                    const std::vector<double>& weight, const std::vector<double>& omega,
+                    const hydro::RatedPowerOptions* rated = nullptr) {
   T total(0.0);
   for (const T& p : hydro::IrregularAbsorbedPower(weight, r.density, omega, r.solutions, mech)) {
-    total += p;
+    total += rated != nullptr ? hydro::CapPower(p, *rated) : p;
   }
   return total;
 }
 
-// The flaps' energy over the climate [Wh/year] (8766 h per year, no rated power, no
-// availability): each bin of non-zero probability and height, a spectrum of `spectrum`'s kind at
-// its (Hs, Te), RespondInSea, MeanAbsorbedPower. `per_bin` (optional) sees every bin's response
-// (fatigue loads). Returns false, with *error naming the bin, on a numerical failure.
+// The flaps' energy over the climate [Wh/year] (8766 h per year, no availability): each bin of
+// non-zero probability and height, a spectrum of `spectrum`'s kind at its (Hs, Te), RespondInSea,
+// MeanAbsorbedPower (each flap capped by `rated` when given; null: no rated power). `per_bin`
+// (optional) sees every bin's response (fatigue loads); `pontoon_length` as RespondInSea's.
+// Returns false, with *error naming the bin, on a numerical failure.
 template <typename T>
 bool FloatingClimateEnergy(
     const std::vector<hydro::SystemCoefficients<T>>& grid, const hydro::SystemMechanics<T>& mech,
     const std::vector<SeaStateBin>& climate, const hydro::SpectrumOptions& spectrum,
     const std::vector<double>& omega, const hydro::DynamicsOptions& dynamics,
     const PontoonDrag& drag, T* energy_wh, std::string* error,
-    const std::function<void(const SeaStateBin&, const FloatingSeaResponse<T>&)>& per_bin =
-        nullptr) {
+    const std::function<void(const SeaStateBin&, const FloatingSeaResponse<T>&)>& per_bin = nullptr,
+    const hydro::RatedPowerOptions* rated = nullptr, const T* pontoon_length = nullptr) {
   constexpr double kHoursPerYear = 8766.0;
   const std::vector<double> weight = hydro::TrapezoidWeights(omega);
   *energy_wh = T(0.0);
@@ -389,13 +403,15 @@ bool FloatingClimateEnergy(
     if (!(bin.probability > 0.0) || !(bin.hs_m > 0.0)) continue;
     const hydro::WaveSpectrum s =
         hydro::WaveSpectrum::FromEnergyPeriod(spectrum, bin.hs_m, bin.te_s);
-    const FloatingSeaResponse<T> r = RespondInSea(grid, mech, s, omega, dynamics, drag, weight);
+    const FloatingSeaResponse<T> r =
+        RespondInSea(grid, mech, s, omega, dynamics, drag, weight, pontoon_length);
     if (r.summary.termination == hydro::DynamicsTermination::kNumericalFailure) {
       *error = "response in the bin Hs " + std::to_string(bin.hs_m) + " m, Te " +
                std::to_string(bin.te_s) + " s: " + r.summary.message;
       return false;
     }
-    *energy_wh += (kHoursPerYear * bin.probability) * MeanAbsorbedPower(r, mech, weight, omega);
+    *energy_wh +=
+        (kHoursPerYear * bin.probability) * MeanAbsorbedPower(r, mech, weight, omega, rated);
     if (per_bin) per_bin(bin, r);
   }
   return true;

@@ -427,6 +427,7 @@ FloatingSystemLoadsSummary EvaluateFloatingSystem(const hydro::FloatingSystemMes
   pontoon_drag.length_m = pontoon_length;
   pontoon_drag.width_m = g.pontoon_width_m;
   pontoon_drag.drag_coefficient = in.pontoon_drag_coefficient;
+  pontoon_drag.tolerance = in.pontoon_drag_tolerance;
   pontoon_drag.rho_kg_m3 = rho;
   Eigen::Vector3d storm_pontoon_damping = Eigen::Vector3d::Zero();
   hydro::SystemMechanics<double> mech;

@@ -106,6 +106,9 @@ struct FloatingSystemLoadsInputs {
   // stochastically per sea state: without it the platform's heave has only its radiation damping
   // (~0.25 % of critical for the default geometry) and an unresolved resonance. 0: none.
   double pontoon_drag_coefficient = 0.0;
+  // The pontoon drag's fixed point ends at this relative change of its damping (PontoonDrag::
+  // tolerance); the optimiser's finite-difference checks want it far tighter.
+  double pontoon_drag_tolerance = 1e-4;
   // > 0: also the smallest R3 studless chain whose worst line meets this utilisation in the
   // storm, the platform's motion held (cost::SizeChainForUtilisation), between the diameters
   // below. 0: no sizing.
