@@ -114,9 +114,9 @@ bool FloatingDesignSpace::IsValid(std::string* error) const {
                max_pto_damping_n_m_s_rad > min_pto_damping_n_m_s_rad)) {
     s << "PTO damping bounds must satisfy 0 <= min < max, got [" << min_pto_damping_n_m_s_rad
       << ", " << max_pto_damping_n_m_s_rad << "] N m s/rad";
-  } else if (!(max_pto_stiffness_n_m_rad > min_pto_stiffness_n_m_rad)) {
-    s << "PTO stiffness bounds must satisfy min < max, got [" << min_pto_stiffness_n_m_rad << ", "
-      << max_pto_stiffness_n_m_rad << "] N m/rad";
+  } else if (!(max_pto_stiffness_n_m_rad >= min_pto_stiffness_n_m_rad)) {
+    s << "PTO stiffness bounds must satisfy min <= max (equal: the stiffness is fixed), got ["
+      << min_pto_stiffness_n_m_rad << ", " << max_pto_stiffness_n_m_rad << "] N m/rad";
   } else {
     return true;
   }
@@ -213,6 +213,10 @@ void FloatingDesignProblem::Bounds(Eigen::VectorXd* u_lower, Eigen::VectorXd* u_
                                    Eigen::VectorXd* g_lower, Eigen::VectorXd* g_upper) const {
   *u_lower = Eigen::VectorXd::Zero(VariableCount());
   *u_upper = Eigen::VectorXd::Ones(VariableCount());
+  // Equal stiffness bounds: those variables are fixed at 0.
+  if (space_.max_pto_stiffness_n_m_rad == space_.min_pto_stiffness_n_m_rad) {
+    u_upper->tail(n_).setZero();
+  }
   *g_lower = Eigen::VectorXd::Zero(1);
   *g_upper = Eigen::VectorXd::Constant(1, std::numeric_limits<double>::infinity());
 }
@@ -244,8 +248,10 @@ Eigen::VectorXd FloatingDesignProblem::Normalised(const FloatingDesign& design) 
   for (int i = 0; i < n_; ++i) {
     u(1 + i) = (design.pto_damping_n_m_s_rad[i] - space_.min_pto_damping_n_m_s_rad) /
                (space_.max_pto_damping_n_m_s_rad - space_.min_pto_damping_n_m_s_rad);
-    u(1 + n_ + i) = (design.pto_stiffness_n_m_rad[i] - space_.min_pto_stiffness_n_m_rad) /
-                    (space_.max_pto_stiffness_n_m_rad - space_.min_pto_stiffness_n_m_rad);
+    const double k_span = space_.max_pto_stiffness_n_m_rad - space_.min_pto_stiffness_n_m_rad;
+    u(1 + n_ + i) =
+        k_span > 0.0 ? (design.pto_stiffness_n_m_rad[i] - space_.min_pto_stiffness_n_m_rad) / k_span
+                     : 0.0;
   }
   return u;
 }
@@ -371,7 +377,11 @@ bool FloatingDesignProblem::EvaluatePhysical(const Eigen::VectorXd& x, bool capp
 bool FloatingDesignProblem::Evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* objectives,
                                      Eigen::MatrixXd* objective_jacobian, Eigen::VectorXd* g,
                                      Eigen::MatrixXd* jacobian) const {
-  const FloatingDesign design = Physical(u);
+  // Ipopt relaxes the bounds by ~1e-10 (ipopt.bound_relax_factor): such a point is evaluated at
+  // its projection on the bounds (the surrogate never extrapolates).
+  Eigen::VectorXd ul, uu, gl, gu;
+  Bounds(&ul, &uu, &gl, &gu);
+  const FloatingDesign design = Physical(u.cwiseMax(ul).cwiseMin(uu));
   const int nv = VariableCount();
   Eigen::VectorXd x(nv);
   x(0) = design.separation_m;

@@ -66,7 +66,7 @@ struct FloatingDesignSpace {
   double min_pto_damping_n_m_s_rad = 0.0;
   double max_pto_damping_n_m_s_rad = 0.0;
   double min_pto_stiffness_n_m_rad = 0.0;
-  double max_pto_stiffness_n_m_rad = 0.0;
+  double max_pto_stiffness_n_m_rad = 0.0;  // equal to min: the stiffness is fixed there
   bool IsValid(std::string* error) const;
 };
 

@@ -25,6 +25,10 @@
 // floating database holds heading 0 only). Measured at d = 45 m on the coarse validation setting:
 // the held-statics dAEP/db_pto,front is 0.2 % from the bridge's total (central differences with
 // the fixed points converged to 1e-12), dAEP/dd 13 % (12.39 against 10.98 MWh per m).
+// The optimiser (opt/floating_design_problem.h) therefore models the d-only stages (statics,
+// ballast, mooring stiffness at rest and at the storm's mean offset, steel) as natural cubic
+// splines in d over the surrogate's knots, each knot this bridge at a reference PTO; its
+// gradients are exact for that model, its held-out error against this bridge is measured there.
 //
 // What EvaluateFloatingSystem does, for one design (one separation, one PTO):
 //   1. statics (hydro/bem/floating_statics.h): ballast so that weight = buoyancy, the (6 + N)^2

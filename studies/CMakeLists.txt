@@ -17,6 +17,8 @@ add_library(flapfarm_studies STATIC
   output_folder.cc
   plausibility.cc
   platform_config.cc
+  floating_system_inputs.cc
+  optimise_floating_study.cc
   platform_mooring_study.cc
   progress_printer.cc
   report.cc

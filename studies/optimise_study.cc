@@ -245,6 +245,9 @@ std::string FrontDesignSvg(const std::string& title, const opt::ParetoFront& fro
 }  // namespace
 
 Report OptimiseReport(const StudyConfig& config, const ProgressCallback& progress) {
+  if (config.platform.kind == PlatformKind::kFloating) {
+    return FloatingOptimiseReport(config, progress);
+  }
   const OptimiseConfig& oc = config.optimise;
   // 1. The design problem (studies/study_design_problem.h): the BEM at the build and held-out
   // separations as one sweep of blocks, the surrogate over the build ones and the problem.

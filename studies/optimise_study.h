@@ -15,6 +15,10 @@ namespace flapfarm::studies {
 // solver's termination is in the report.
 Report OptimiseReport(const StudyConfig& config, const ProgressCallback& progress);
 
+// The same study on the moored floating system (platform.kind = "floating";
+// studies/optimise_floating_study.cc); OptimiseReport dispatches to it.
+Report FloatingOptimiseReport(const StudyConfig& config, const ProgressCallback& progress);
+
 }  // namespace flapfarm::studies
 
 #endif  // FLAPFARM_STUDIES_OPTIMISE_STUDY_H_

@@ -5,8 +5,8 @@
 //   kind = "fixed": the seed's case, the platform held still; [platform]'s other keys are the
 //     fixed box that diffracts when device.include_platform (hydro::PlatformGeometry).
 //   kind = "floating": the moored floating platform (hydro/mesh/floating_platform.h), its
-//     dimensions in [floating_platform]; read by platform_mooring studies only for now (the
-//     optimiser's floating model is a later step of issue 12).
+//     dimensions in [floating_platform]; read by platform_mooring and optimise studies (the
+//     optimiser's floating problem: opt/floating_design_problem.h).
 // The floating geometry's separation and flap count are not keys: they come from the study
 // (loads.separations_m, two flaps), so they are not in [floating_platform]'s table.
 

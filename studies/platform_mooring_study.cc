@@ -17,6 +17,7 @@
 #include "opt/surrogate.h"
 #include "studies/design_problem_inputs.h"
 #include "studies/device_model.h"
+#include "studies/floating_system_inputs.h"
 #include "studies/svg_plot.h"
 
 namespace flapfarm::studies {
@@ -30,20 +31,8 @@ constexpr double kRadToDeg = 57.29577951308232;
 // (opt::EvaluateFloatingSystem); this function only builds its inputs and lays out the tables.
 Report FloatingPlatformMooringReport(const StudyConfig& config, const ProgressCallback& progress) {
   const LoadsConfig& lc = config.loads;
-  std::vector<double> omegas;  // uniform (the slow drift's double integral needs it)
-  const double w0 = 2 * M_PI / lc.period_max_s, w1 = 2 * M_PI / lc.period_min_s;
-  for (int k = 0; k < lc.frequencies; ++k) {
-    omegas.push_back(w0 + (w1 - w0) * k / (lc.frequencies - 1));
-  }
-  const hydro::OccurrenceTable table =
-      hydro::MarginalOverDirection(hydro::ReadClimateFile(config.climate_path));
-  std::vector<opt::SeaStateBin> bins;
-  for (int i = 0; i < table.HsCount(); ++i) {
-    for (int j = 0; j < table.TeCount(); ++j) {
-      const double p = table.At(0, i, j);
-      if (p > 0.0) bins.push_back({table.hs.centres[i], table.te.centres[j], p});
-    }
-  }
+  const std::vector<double> omegas = FloatingOmegas(lc);  // uniform (the slow drift)
+  const std::vector<opt::SeaStateBin> bins = FloatingClimateBins(config);
   const opt::ObjectiveOptions& objectives = config.objectives;
   const double depth = config.environment.depth_m;
 
@@ -89,15 +78,8 @@ Report FloatingPlatformMooringReport(const StudyConfig& config, const ProgressCa
   for (double d : separations) {
     const std::string label = "d = " + FormatNumber(d) + " m";
     const std::string tag = "d" + FormatNumber(d) + "m";
-    opt::FloatingSystemLoadsInputs in;
-    in.geometry = config.floating_platform;
-    in.geometry.separation_m = d;
-    in.geometry.flap_count = 2;
-    std::string error;
-    if (!in.geometry.IsValidWith(config.flap, &error)) {
-      throw InputError(config.file, config.LineOfKey("loads.separations_m"), "loads.separations_m",
-                       "floating platform at " + label + ": " + error);
-    }
+    const opt::FloatingSystemLoadsInputs in =
+        FloatingSystemInputs(config, d, bins, "loads.separations_m");
     const hydro::FloatingSystemMesh mesh = hydro::MakeFloatingSystem(in.geometry, config.flap);
     const hydro::FloatingSystemModel model = hydro::BuildFloatingSystemModel(mesh);
     hydro::FloatingSystemDatabase db;
@@ -111,33 +93,6 @@ Report FloatingPlatformMooringReport(const StudyConfig& config, const ProgressCa
     if (sweep.termination != hydro::Termination::kSuccess) {
       throw std::runtime_error("floating system BEM at " + label + ": " + sweep.BriefReport());
     }
-    // Flap properties as every other study builds them (the restoring is replaced by the
-    // statics' hinge diagonal inside the bridge).
-    in.flap_geometry = config.flap;
-    in.array = BuildFlapArray(config, BuildDeviceModel(config, 2, d));
-    const DeviceConfig& dev = config.device;
-    in.flap_mass.mass_kg = dev.flap_mass_kg;
-    in.flap_mass.centre_of_gravity_m = Eigen::Vector3d(0.0, 0.0, -dev.flap_cg_depth_m);
-    // Roll and yaw inertia of the flap are not in [device]: a uniform box of the flap's wetted
-    // height, width and thickness (ASSUMED; they only move the sway, roll and yaw modes, which
-    // head seas do not excite).
-    const hydro::FlapGeometry& f = config.flap;
-    in.flap_mass.inertia_about_cg_kg_m2.diagonal()
-        << dev.flap_mass_kg * (f.width_m * f.width_m + f.draft_m * f.draft_m) / 12.0,
-        dev.flap_inertia_about_cg_kg_m2,
-        dev.flap_mass_kg * (f.width_m * f.width_m + f.thickness_m * f.thickness_m) / 12.0;
-    in.environment = config.environment;
-    in.spectrum = config.spectrum;
-    in.dynamics = config.dynamics;
-    in.climate = bins;
-    in.storm_hs_m = objectives.storm_hs_m;
-    in.storm_te_s = objectives.storm_te_s;
-    in.spread = config.mooring_spread;
-    in.line = config.mooring_line;
-    in.mooring.load = config.mooring_load;
-    in.structure.steel = config.steel;
-    in.pontoon_drag_coefficient = lc.pontoon_drag_coefficient;
-    in.chain_target_utilisation = lc.chain_target_utilisation;
     opt::FloatingSystemLoads e;
     const opt::FloatingSystemLoadsSummary s = opt::EvaluateFloatingSystem(mesh, model, db, in, &e);
     if (s.termination != cost::Termination::kConverged &&

@@ -277,8 +277,9 @@ void CheckMooringReach(const toml::table& root, const std::string& file,
   }
 }
 
-// platform.kind = floating: only platform_mooring studies read it; the floating platform at every
-// separation of the study clear of its flaps, its fairleads on its columns, and a surge damping for
+// platform.kind = floating: platform_mooring and optimise studies read it; the floating platform at
+// every separation of the study (loads.separations_m, or the optimiser's build and held-out ones)
+// clear of its flaps, its fairleads on its columns, and a surge damping for
 // the slow drift.
 void CheckPlatformKind(const toml::table& root, const std::string& file,
                        const std::vector<std::string>& used, const StudyConfig& config) {
@@ -290,10 +291,11 @@ void CheckPlatformKind(const toml::table& root, const std::string& file,
   // With kind = "fixed" a [floating_platform] section is not read (the report says so), so a
   // shipped floating study switches to the fixed case by one --set.
   if (!floating) return;
-  if (config.study.kind != StudyKind::kPlatformMooring) {
+  const bool optimise = config.study.kind == StudyKind::kOptimise;
+  if (config.study.kind != StudyKind::kPlatformMooring && !optimise) {
     fail("platform.kind",
-         "\"floating\" is read by platform_mooring studies only (the optimiser's floating "
-         "model is a later step of issue 12); expected \"fixed\" for a study of kind '" +
+         "\"floating\" is read by platform_mooring and optimise studies only; expected "
+         "\"fixed\" for a study of kind '" +
              ToString(config.study.kind) + "'");
   }
   if (config.device.include_platform) {
@@ -322,13 +324,21 @@ void CheckPlatformKind(const toml::table& root, const std::string& file,
          "the floating platform's slow-drift surge needs a damping: give the surge drag area Cd A "
          "of platform and flaps (> 0), with its source");
   }
-  for (double d : config.loads.separations_m) {
+  std::vector<double> separations = config.loads.separations_m;
+  std::string separations_key = "loads.separations_m";
+  if (optimise) {
+    separations = config.optimise.build_separations_m;
+    separations.insert(separations.end(), config.optimise.held_out_separations_m.begin(),
+                       config.optimise.held_out_separations_m.end());
+    separations_key = "optimise.build_separations_m";
+  }
+  for (double d : separations) {
     hydro::FloatingPlatformGeometry g = config.floating_platform;
     g.separation_m = d;
     g.flap_count = 2;
     std::string error;
     if (!g.IsValidWith(config.flap, &error)) {
-      fail("loads.separations_m", "floating platform at d = " + FormatNumber(d) + " m: " + error);
+      fail(separations_key, "floating platform at d = " + FormatNumber(d) + " m: " + error);
     }
   }
 }
@@ -539,12 +549,14 @@ std::vector<std::string> SectionsUsedBy(StudyKind kind) {
               "site",
               "flap",
               "platform",
+              "floating_platform",
               "flap_mesh",
               "platform_mesh",
               "device",
               "bem",
               "pto",
               "dynamics",
+              "loads",
               "optimise",
               "design_space",
               "objectives",
