@@ -1,7 +1,9 @@
 // The optimise study on the moored floating system (platform.kind = "floating", issue 12 item 7)
 // at a coarse setting that fits the regression budget: the floating validation tests' mesh and
 // grid (platform panels 4 m, flap panels 3 m, 10 frequencies 3.5-40 s), knots d = 30, 40, 50,
-// 60 m, held out at 45 m, a 30-evaluation global pass with one Ipopt polish, three-point fronts.
+// 60 m, held out at 45 m, a 20-evaluation global pass with one Ipopt polish, the three-point
+// front of AEP against steel (the mooring front, the same code, is left out for time: with it
+// and 30 evaluations the run took 384 s CPU, BENCHMARKS.md).
 // What it pins: the run completes, the gradients are exact, every design it calls optimal or puts
 // on a front is feasible (mooring utilisation <= 1), the optimum of the AEP weighting has the
 // front's largest AEP, and the surrogate's held-out bridge error is reported and small.
@@ -21,8 +23,9 @@ const char* kCoarseFloating =
     "--set flap.panel_size_m=3.0 --set loads.frequencies=10 "
     "--set optimise.build_separations_m=[30.0,40.0,50.0,60.0] "
     "--set optimise.held_out_separations_m=[45.0] --set design_space.min_separation_m=30.0 "
-    "--set design_space.max_separation_m=60.0 --set global.max_evaluations=30 "
-    "--set global.local_starts=1 --set pareto.points=3 --set pareto.max_iterations=30 "
+    "--set design_space.max_separation_m=60.0 --set global.max_evaluations=20 "
+    "--set global.local_starts=1 --set pareto.points=3 --set pareto.max_iterations=20 "
+    "--set optimise.front_mooring=false "
     // The floating spread's keys (studies/optimise_pacwave.toml says why they are not the fixed
     // case's), a free PTO spring and RM5's 360 kW over two flaps as the rated power.
     "--set mooring_spread.fairlead_depth_m=8.0 --set mooring_load.current_drag_area_m2=740.0 "
@@ -53,7 +56,7 @@ TEST(OptimiseFloatingStudy, OptimisesTheMooredSystemAndReportsUtilisation) {
   EXPECT_GT(Headline(out, "optimum_aep_mwh"), 0.0);
   // The AEP-weighted optimum and the fronts' AEP anchors solve the same problem.
   const double aep = Headline(out, "optimum_aep_mwh");
-  for (const std::string front : {"front_mass", "front_mooring"}) {
+  for (const std::string front : {"front_mass"}) {
     EXPECT_GE(aep, Headline(out, front + "_max_aep_mwh") * (1.0 - kSameOptimum)) << front;
     const int points = static_cast<int>(Headline(out, front + "_points"));
     EXPECT_GE(points, 2) << front;
