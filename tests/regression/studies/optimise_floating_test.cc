@@ -3,7 +3,7 @@
 // grid (platform panels 4 m, flap panels 3 m, 10 frequencies 3.5-40 s), knots d = 30, 40, 50,
 // 60 m, held out at 45 m, a 20-evaluation global pass with one Ipopt polish, the three-point
 // front of AEP against steel (the mooring front, the same code, is left out for time: with it
-// and 30 evaluations the run took 384 s CPU, BENCHMARKS.md).
+// and 30 evaluations the run took 384 s CPU; this setting 171 s CPU, BENCHMARKS.md).
 // What it pins: the run completes, the gradients are exact, every design it calls optimal or puts
 // on a front is feasible (mooring utilisation <= 1), the optimum of the AEP weighting has the
 // front's largest AEP, and the surrogate's held-out bridge error is reported and small.
