@@ -5,6 +5,7 @@ target_sources(flapfarm_hydro PRIVATE
   mode_transform.cc
   peer_readers.cc
   database_io.cc
+  netcdf_guard.cc
   impulse_response.cc
   wamit_writer.cc
   sweep_cache.cc

@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "base/version.h"
 #include "hydro/database/impulse_response.h"
+#include "hydro/database/netcdf_guard.h"
 #include "hydro/database/wamit_out_reader.h"
 #include "hydro/database/wamit_writer.h"
 #include "hydro/waves/dispersion.h"
@@ -39,6 +40,7 @@ class Nc {
   }
   static Nc Open(const std::string& path) {
     Nc f(path);
+    GuardNetcdfFile(path);  // the libraries crash on some corrupt files (netcdf_guard.h)
     f.Check(nc_open(path.c_str(), NC_NOWRITE, &f.id_), "open");
     f.owner_ = true;
     return f;
@@ -1267,16 +1269,28 @@ DatabaseFormat DetectFormat(const std::string& path) {
   if (fs::is_directory(p) || p.extension() == ".tec") return DatabaseFormat::kNemoh;
   const std::string ext = p.extension().string();
   if (ext == ".1" || ext == ".3" || ext == ".hst" || ext == ".out") return DatabaseFormat::kWamit;
-  int id = 0;
-  if (const int status = nc_open(path.c_str(), NC_NOWRITE, &id); status != NC_NOERR) {
-    // A file that starts as HDF5 or classic netCDF but does not open is damaged, not foreign.
-    char head[8] = {0};
+  char head[8] = {0};
+  {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "", "cannot open the file");
     in.read(head, sizeof(head));
-    const std::string magic(head, static_cast<size_t>(in.gcount()));
-    const bool hdf5 = magic == std::string("\x89HDF\r\n\x1a\n", 8);
-    const bool classic = magic.rfind("CDF", 0) == 0;
+    if (in.gcount() < static_cast<std::streamsize>(sizeof(head))) std::fill(head, head + 8, 0);
+  }
+  const std::string magic(head, sizeof(head));
+  const bool hdf5 = magic == std::string("\x89HDF\r\n\x1a\n", 8);
+  const bool classic = magic.rfind("CDF", 0) == 0;
+  const std::string foreign = "not a database this build can read (not netCDF/HDF5, .1, .tec)";
+  // The libraries crash on some corrupt files: a file they cannot read in a child process is
+  // never opened here (netcdf_guard.h).
+  try {
+    GuardNetcdfFile(path);
+  } catch (const InputError&) {
+    if (!hdf5 && !classic) throw InputError(path, 0, "", foreign);
+    throw;
+  }
+  int id = 0;
+  if (const int status = nc_open(path.c_str(), NC_NOWRITE, &id); status != NC_NOERR) {
+    // A file that starts as HDF5 or classic netCDF but does not open is damaged, not foreign.
     if (hdf5 || classic) {
       std::error_code ec;
       throw InputError(path, 0, "",
@@ -1285,7 +1299,7 @@ DatabaseFormat DetectFormat(const std::string& path) {
                            std::to_string(fs::file_size(path, ec)) +
                            " bytes; netCDF: " + nc_strerror(status) + ")");
     }
-    throw InputError(path, 0, "", "not a database this build can read (not netCDF/HDF5, .1, .tec)");
+    throw InputError(path, 0, "", foreign);
   }
   size_t len = 0;
   const bool flapfarm = nc_inq_attlen(id, NC_GLOBAL, "flapfarm_format", &len) == NC_NOERR;
