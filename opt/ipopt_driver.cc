@@ -251,6 +251,10 @@ std::string DerivativeTestSummary::BriefReport() const {
   return s.str();
 }
 
+bool IsFeasibleOptimum(const SolverSummary& summary) {
+  return summary.success && summary.max_constraint_violation <= kFeasibilityTolerance;
+}
+
 std::string SolverSummary::BriefReport() const {
   std::ostringstream s;
   s.precision(8);

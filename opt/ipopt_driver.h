@@ -58,6 +58,17 @@ struct SolverSummary {
   std::string BriefReport() const;
 };
 
+// Largest constraint violation of a point an optimiser may call its optimum. Ipopt's
+// "Solved_To_Acceptable_Level" counts as success with violations up to acceptable_constr_viol_tol
+// (Ipopt's default 1e-2), far beyond what a design may break its limits by; constraints here are
+// scaled to order 1, so 1e-6 is a millionth of a limit. (ParetoOptions::feasibility_tolerance is
+// the same default for the front, a config key there.)
+constexpr double kFeasibilityTolerance = 1e-6;
+
+// A solve that converged to a feasible point (violation <= kFeasibilityTolerance; a NaN violation
+// is infeasible): the only kind of solve an optimiser may report as its optimum.
+bool IsFeasibleOptimum(const SolverSummary& summary);
+
 // What Ipopt's derivative checker said at one point: every entry of grad f and of the constraint
 // Jacobian compared with Ipopt's forward difference, its relative error, and the entries above
 // derivative_test_tolerance ("flagged", marked * in Ipopt's output).

@@ -305,7 +305,7 @@ GlobalSummary SolveGlobal(const NlpProblem& problem, const GlobalOptions& option
   for (const std::string& bytes : solved) {
     const SolverSummary local = DecodeSolverSummary(bytes);
     summary.local.push_back(local);
-    if (local.success && local.max_constraint_violation <= 1e-6 && local.objective < best) {
+    if (IsFeasibleOptimum(local) && local.objective < best) {
       best = local.objective;
       summary.best_index = static_cast<int>(summary.local.size()) - 1;
       summary.best = local;

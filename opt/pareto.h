@@ -24,8 +24,8 @@
 namespace flapfarm::opt {
 
 struct ParetoOptions {
-  int points = 9;                       // per bounded objective (the surface has points^2 solves)
-  double feasibility_tolerance = 1e-6;  // largest constraint violation of a kept point
+  int points = 9;  // per bounded objective (the surface has points^2 solves)
+  double feasibility_tolerance = kFeasibilityTolerance;  // largest violation of a kept point
   // Ipopt iterations per front solve (replaces ipopt.max_iterations there): a solve that has not
   // converged by then is rejected anyway.
   int max_iterations = 500;

@@ -465,8 +465,7 @@ Report OptimiseReport(const StudyConfig& config, const ProgressCallback& progres
                               FormatNumber(s.objective, 8),
                               FormatNumber(s.max_constraint_violation, 3),
                               FormatNumber(s.wall_time_s, 4)});
-      if (s.success && s.max_constraint_violation <= 1e-6 &&
-          (best_pss_index < 0 || s.objective < best_pss.objective)) {
+      if (opt::IsFeasibleOptimum(s) && (best_pss_index < 0 || s.objective < best_pss.objective)) {
         best_pss = s;
         best_pss_index = static_cast<int>(i);
       }

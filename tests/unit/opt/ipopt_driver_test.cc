@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "base/error.h"
@@ -111,6 +112,22 @@ TEST(IpoptDriver, DerivativeCheckerPassesExactDerivativesAndFlagsAWrongOne) {
   std::string error;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("ipopt.derivative_test"), std::string::npos) << error;
+}
+
+// Issue 16: an optimiser never calls an infeasible design its optimum, even when Ipopt reports
+// success ("Solved_To_Acceptable_Level" allows violations up to acceptable_constr_viol_tol).
+TEST(IpoptDriver, OnlyAConvergedFeasibleSolveIsAnOptimum) {
+  SolverSummary s;
+  s.success = true;
+  s.max_constraint_violation = 0.5 * kFeasibilityTolerance;
+  EXPECT_TRUE(IsFeasibleOptimum(s));
+  s.max_constraint_violation = 1e-3;  // within Ipopt's default acceptable level, 1e-2
+  EXPECT_FALSE(IsFeasibleOptimum(s));
+  s.max_constraint_violation = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(IsFeasibleOptimum(s));
+  s.max_constraint_violation = 0.0;
+  s.success = false;
+  EXPECT_FALSE(IsFeasibleOptimum(s));
 }
 
 TEST(IpoptDriver, DefaultOptionsAreValid) {
