@@ -37,6 +37,13 @@ function(flapfarm_target_defaults target)
     endforeach()
     # A sanitizer finding fails the program instead of printing and going on.
     target_compile_options(${target} PRIVATE -fno-sanitize-recover=all)
+    # GCC's manual (-fsanitize=address, Instrumentation Options) warns that sanitizers can cause
+    # false -Wmaybe-uninitialized warnings: g++ 12 gives 14 of them inside libstdc++'s std::regex
+    # (std_function.h, via regex_automaton.h) in the ASan build only; with FLAPFARM_WERROR they
+    # would stop the build. The normal build keeps the warning.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
     # Under ASan, Eigen 3.4 switches to its hand-made aligned allocator (EIGEN_MALLOC_ALREADY_ALIGNED
     # is 0 when __SANITIZE_ADDRESS__ is defined), but Debian's libceres.a, built without ASan,
     # carries weak copies of Eigen::internal::aligned_malloc that use plain malloc; the link can
