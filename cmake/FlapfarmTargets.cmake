@@ -57,6 +57,19 @@ function(flapfarm_target_defaults target)
   endif()
 endfunction()
 
+# A test's time limit [s] as the build runs it: `seconds` (what a normal build needs, with room)
+# times 5 in a sanitizer build. ASan + UBSan make the solvers 2 to 4 times slower, and under
+# `make sanitize` on the shared 2-core machine OptimisePacwaveStudy.FindsTheOptimumAndTracesTheFronts
+# passed its 600 s limit; a limit reached there says nothing about the sanitizers.
+set(FLAPFARM_TEST_TIMEOUT_FACTOR 1)
+if(FLAPFARM_SANITIZE)
+  set(FLAPFARM_TEST_TIMEOUT_FACTOR 5)
+endif()
+function(flapfarm_test_timeout seconds out_var)
+  math(EXPR _t "${seconds} * ${FLAPFARM_TEST_TIMEOUT_FACTOR}")
+  set(${out_var} ${_t} PARENT_SCOPE)
+endfunction()
+
 # flapfarm_add_test(NAME <name> LABEL <unit|validation|regression> SOURCES ... LIBS ...)
 # One GoogleTest executable; each TEST becomes a CTest test carrying LABEL.
 function(flapfarm_add_test)
@@ -71,6 +84,7 @@ function(flapfarm_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
+  flapfarm_test_timeout(${T_TIMEOUT} T_TIMEOUT)
   gtest_discover_tests(${T_NAME}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}

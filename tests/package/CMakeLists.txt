@@ -11,10 +11,13 @@ add_test(NAME package_consumer_builds_and_runs
     --build-options -DCMAKE_PREFIX_PATH=${_prefix} -DCMAKE_BUILD_TYPE=Release
                     -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     --test-command ${CMAKE_CURRENT_BINARY_DIR}/consumer/flapfarm_consumer)
+flapfarm_test_timeout(300 _install_timeout)
+flapfarm_test_timeout(600 _consumer_timeout)
+flapfarm_test_timeout(120 _import_timeout)
 set_tests_properties(package_install PROPERTIES FIXTURES_SETUP flapfarm_package
-                                                 LABELS regression TIMEOUT 300)
+                                                 LABELS regression TIMEOUT ${_install_timeout})
 set_tests_properties(package_consumer_builds_and_runs PROPERTIES
-  FIXTURES_REQUIRED flapfarm_package LABELS regression TIMEOUT 600
+  FIXTURES_REQUIRED flapfarm_package LABELS regression TIMEOUT ${_consumer_timeout}
   PASS_REGULAR_EXPRESSION "A = [-0-9.e+]+ kg m\\^2")
 if(FLAPFARM_PYTHON_FOUND)
   add_test(NAME package_python_imports_from_prefix
@@ -22,7 +25,7 @@ if(FLAPFARM_PYTHON_FOUND)
       "import flapfarm, sys; assert flapfarm.__file__.startswith(sys.argv[1]), flapfarm.__file__; mesh, modes = flapfarm.flap_mesh(panel_size_m=3.0); print(flapfarm.version(), mesh)"
       ${_prefix})
   set_tests_properties(package_python_imports_from_prefix PROPERTIES
-    FIXTURES_REQUIRED flapfarm_package LABELS regression TIMEOUT 120
+    FIXTURES_REQUIRED flapfarm_package LABELS regression TIMEOUT ${_import_timeout}
     ENVIRONMENT "PYTHONPATH=${_prefix}/${FLAPFARM_PYTHON_INSTALL_DIR};PYTHONDONTWRITEBYTECODE=1")
   if(FLAPFARM_PYTHON_TEST_ENV)
     set_property(TEST package_python_imports_from_prefix APPEND PROPERTY ENVIRONMENT

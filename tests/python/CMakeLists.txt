@@ -13,8 +13,9 @@ add_test(NAME PythonExports.XarrayAndH5pyReadEveryExportedDatabase
   COMMAND ${FLAPFARM_PYTHON3} -m pytest -q -p no:cacheprovider
           ${CMAKE_CURRENT_SOURCE_DIR}/test_exports.py
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+flapfarm_test_timeout(1200 _exports_timeout)
 set_tests_properties(PythonExports.XarrayAndH5pyReadEveryExportedDatabase PROPERTIES
-  LABELS regression TIMEOUT 1200
+  LABELS regression TIMEOUT ${_exports_timeout}
   FAIL_REGULAR_EXPRESSION "[0-9]+ (skipped|xfailed)"
   ENVIRONMENT "FLAPFARM_CLI=$<TARGET_FILE:flapfarm>;FLAPFARM_TEST_DATA_DIR=${FLAPFARM_TEST_DATA_DIR};FLAPFARM_EXPORT_OUT=${CMAKE_CURRENT_BINARY_DIR}/exports")
 
@@ -32,9 +33,10 @@ function(flapfarm_add_pytest name label)
   add_test(NAME ${name}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${ARGN}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  flapfarm_test_timeout(600 _timeout)
   set_tests_properties(${name} PROPERTIES
     LABELS ${label}
-    TIMEOUT 600
+    TIMEOUT ${_timeout}
     FAIL_REGULAR_EXPRESSION "[0-9]+ (skipped|xfailed)"
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;FLAPFARM_CLI=$<TARGET_FILE:flapfarm>;FLAPFARM_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=2")
   if(FLAPFARM_PYTHON_TEST_ENV)
