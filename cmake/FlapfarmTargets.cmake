@@ -70,10 +70,11 @@ function(flapfarm_test_timeout seconds out_var)
   set(${out_var} ${_t} PARENT_SCOPE)
 endfunction()
 
-# flapfarm_add_test(NAME <name> LABEL <unit|validation|regression> SOURCES ... LIBS ...)
+# flapfarm_add_test(NAME <name> LABEL <unit|validation|regression> [TIMEOUT s] [ENVIRONMENT VAR=value]
+#                   SOURCES ... LIBS ...)
 # One GoogleTest executable; each TEST becomes a CTest test carrying LABEL.
 function(flapfarm_add_test)
-  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT;ENVIRONMENT" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   flapfarm_target_defaults(${T_NAME})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
@@ -85,9 +86,13 @@ function(flapfarm_add_test)
     set(T_TIMEOUT 600)
   endif()
   flapfarm_test_timeout(${T_TIMEOUT} T_TIMEOUT)
+  set(_environment)
+  if(T_ENVIRONMENT)
+    set(_environment ENVIRONMENT "${T_ENVIRONMENT}")  # one VAR=value
+  endif()
   gtest_discover_tests(${T_NAME}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ${_environment}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
