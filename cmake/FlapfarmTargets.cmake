@@ -33,7 +33,9 @@ function(flapfarm_target_defaults target)
     string(REPLACE "," ";" _sanitizers "${FLAPFARM_SANITIZE}")
     foreach(_s IN LISTS _sanitizers)
       target_compile_options(${target} PRIVATE -fsanitize=${_s} -fno-omit-frame-pointer)
-      target_link_options(${target} PRIVATE -fsanitize=${_s})
+      # PUBLIC: whoever links a sanitized (static) library needs the runtime too, the installed
+      # package's users included (package_consumer_builds_and_runs: undefined __asan_* symbols).
+      target_link_options(${target} PUBLIC -fsanitize=${_s})
     endforeach()
     # A sanitizer finding fails the program instead of printing and going on.
     target_compile_options(${target} PRIVATE -fno-sanitize-recover=all)
