@@ -33,10 +33,19 @@ function(flapfarm_target_defaults target)
     string(REPLACE "," ";" _sanitizers "${FLAPFARM_SANITIZE}")
     foreach(_s IN LISTS _sanitizers)
       target_compile_options(${target} PRIVATE -fsanitize=${_s} -fno-omit-frame-pointer)
-      target_link_options(${target} PRIVATE -fsanitize=${_s})
+      # PUBLIC: whoever links a sanitized (static) library needs the runtime too, the installed
+      # package's users included (package_consumer_builds_and_runs: undefined __asan_* symbols).
+      target_link_options(${target} PUBLIC -fsanitize=${_s})
     endforeach()
     # A sanitizer finding fails the program instead of printing and going on.
     target_compile_options(${target} PRIVATE -fno-sanitize-recover=all)
+    # GCC's manual (-fsanitize=address, Instrumentation Options) warns that sanitizers can cause
+    # false -Wmaybe-uninitialized warnings: g++ 12 gives 14 of them inside libstdc++'s std::regex
+    # (std_function.h, via regex_automaton.h) in the ASan build only; with FLAPFARM_WERROR they
+    # would stop the build. The normal build keeps the warning.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
     # Under ASan, Eigen 3.4 switches to its hand-made aligned allocator (EIGEN_MALLOC_ALREADY_ALIGNED
     # is 0 when __SANITIZE_ADDRESS__ is defined), but Debian's libceres.a, built without ASan,
     # carries weak copies of Eigen::internal::aligned_malloc that use plain malloc; the link can
@@ -50,10 +59,24 @@ function(flapfarm_target_defaults target)
   endif()
 endfunction()
 
-# flapfarm_add_test(NAME <name> LABEL <unit|validation|regression> SOURCES ... LIBS ...)
+# A test's time limit [s] as the build runs it: `seconds` (what a normal build needs, with room)
+# times 5 in a sanitizer build. ASan + UBSan make the solvers 2 to 4 times slower, and under
+# `make sanitize` on the shared 2-core machine OptimisePacwaveStudy.FindsTheOptimumAndTracesTheFronts
+# passed its 600 s limit; a limit reached there says nothing about the sanitizers.
+set(FLAPFARM_TEST_TIMEOUT_FACTOR 1)
+if(FLAPFARM_SANITIZE)
+  set(FLAPFARM_TEST_TIMEOUT_FACTOR 5)
+endif()
+function(flapfarm_test_timeout seconds out_var)
+  math(EXPR _t "${seconds} * ${FLAPFARM_TEST_TIMEOUT_FACTOR}")
+  set(${out_var} ${_t} PARENT_SCOPE)
+endfunction()
+
+# flapfarm_add_test(NAME <name> LABEL <unit|validation|regression> [TIMEOUT s] [ENVIRONMENT VAR=value]
+#                   SOURCES ... LIBS ...)
 # One GoogleTest executable; each TEST becomes a CTest test carrying LABEL.
 function(flapfarm_add_test)
-  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT;ENVIRONMENT" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   flapfarm_target_defaults(${T_NAME})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
@@ -64,9 +87,14 @@ function(flapfarm_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
+  flapfarm_test_timeout(${T_TIMEOUT} T_TIMEOUT)
+  set(_environment)
+  if(T_ENVIRONMENT)
+    set(_environment ENVIRONMENT "${T_ENVIRONMENT}")  # one VAR=value
+  endif()
   gtest_discover_tests(${T_NAME}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ${_environment}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
