@@ -25,10 +25,6 @@
 namespace flapfarm::studies {
 namespace {
 
-// The solvers keep a local solution when its largest constraint violation is <= 1e-6
-// (nlopt_driver.cc): the chosen optimum is held to the same at its own evaluation.
-constexpr double kOptimumFeasibilityTolerance = 1e-6;
-
 // Step of the central differences of the gradient check, on the normalised variables. The fatigue
 // sizing's mass carries relative noise ~1e-11 (drag fixed point to 1e-12, thickness root to
 // 1e-14): at PacWave South the platform mass's worst error is 7e-5 at step 1e-7, 1.1e-5 at 1e-6,
@@ -485,8 +481,9 @@ Report OptimiseReport(const StudyConfig& config, const ProgressCallback& progres
       space.ToPhysical(global.best.x.head(opt::DesignSpace::kVariables)));
   const opt::DesignEvaluation eval = problem.EvaluatePoint(global.best.x);
   // Never an infeasible design called the optimum (issue 16): the chosen point must satisfy every
-  // constraint of the problem at its own evaluation, as the solver's check said it did.
-  if (!(eval.min_constraint >= -kOptimumFeasibilityTolerance)) {
+  // constraint of the problem at its own evaluation, held to the solvers' own feasibility rule
+  // (opt::kFeasibilityTolerance, ipopt_driver.h).
+  if (!(eval.min_constraint >= -opt::kFeasibilityTolerance)) {
     throw std::runtime_error(
         "the optimiser's best point breaks a constraint at its evaluation "
         "(smallest constraint " +
