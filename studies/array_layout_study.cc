@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "base/block_runner.h"
+#include "base/byte_stream.h"
+#include "base/check.h"
 #include "hydro/bem/modes.h"
 #include "hydro/dynamics/power_matrix.h"
 #include "hydro/dynamics/system_model.h"
@@ -19,11 +22,70 @@
 #include "hydro/waves/spectrum.h"
 #include "opt/ipopt_driver.h"
 #include "opt/layout_problem.h"
+#include "opt/nlopt_driver.h"
 #include "studies/device_model.h"
 #include "studies/svg_plot.h"
 
 namespace flapfarm::studies {
 namespace {
+
+// A flap's characteristics at one frequency as bytes, bit for bit (a block of the job's runner),
+// and back; the partial-wave basis is rebuilt from the frequency, as every process would.
+void PutMatrix(const Eigen::MatrixXcd& m, ByteWriter* w) {
+  w->Put(static_cast<int64_t>(m.rows()));
+  w->Put(static_cast<int64_t>(m.cols()));
+  std::vector<double> v;
+  for (Eigen::Index k = 0; k < m.size(); ++k) {
+    v.push_back(m.data()[k].real());
+    v.push_back(m.data()[k].imag());
+  }
+  w->PutDoubles(v);
+}
+
+bool GetMatrix(ByteReader* in, Eigen::MatrixXcd* m) {
+  int64_t rows = 0, cols = 0;
+  std::vector<double> v;
+  if (!in->Get(&rows) || !in->Get(&cols) || !in->GetDoubles(&v) || rows < 0 || cols < 0 ||
+      static_cast<int64_t>(v.size()) != 2 * rows * cols) {
+    return false;
+  }
+  m->resize(rows, cols);
+  for (Eigen::Index k = 0; k < m->size(); ++k) m->data()[k] = {v[2 * k], v[2 * k + 1]};
+  return true;
+}
+
+std::string EncodeCharacteristics(const hydro::BodyCharacteristics& c) {
+  ByteWriter w;
+  w.Put(c.radius_m);
+  w.Put(static_cast<uint32_t>(c.force_names.size()));
+  for (const std::string& n : c.force_names) w.PutString(n);
+  PutMatrix(c.diffraction_transfer, &w);
+  PutMatrix(c.force_transfer, &w);
+  PutMatrix(c.radiation, &w);
+  PutMatrix(c.added_mass.cast<std::complex<double>>(), &w);
+  PutMatrix(c.damping.cast<std::complex<double>>(), &w);
+  return w.Take();
+}
+
+hydro::BodyCharacteristics DecodeCharacteristics(const std::string& bytes,
+                                                 hydro::PartialWaveBasis basis) {
+  ByteReader in(bytes);
+  hydro::BodyCharacteristics c;
+  c.basis = std::move(basis);
+  uint32_t names = 0;
+  bool ok = in.Get(&c.radius_m) && in.Get(&names);
+  for (uint32_t k = 0; ok && k < names; ++k) {
+    c.force_names.emplace_back();
+    ok = in.GetString(&c.force_names.back());
+  }
+  Eigen::MatrixXcd a, b;
+  ok = ok && GetMatrix(&in, &c.diffraction_transfer) && GetMatrix(&in, &c.force_transfer) &&
+       GetMatrix(&in, &c.radiation) && GetMatrix(&in, &a) && GetMatrix(&in, &b) && in.AtEnd();
+  FLAPFARM_CHECK_MSG(ok, "a block of flap characteristics does not decode");
+  c.added_mass = a.real();
+  c.damping = b.real();
+  return c;
+}
 
 constexpr double kDegToRad = M_PI / 180.0;
 // The partial-wave expansions hold outside the circumscribing circle; the characteristics are
@@ -224,15 +286,27 @@ void AddLayoutOptimisation(const StudyConfig& config, const hydro::ArrayLayout& 
   double best_aep = -1.0, best_pto = 0.0;
   hydro::ArrayLayout best_layout;
   std::vector<double> best_flap_wh;
+  // The starts are independent layout candidates: one block each of the job's runner (issue 17),
+  // read back in start order on every process, so the optimum is the same for any rank count.
+  const std::vector<std::string> solved =
+      RunnerOrSerial(ProcessBlockRunner())
+          .Run(
+              lo.starts,
+              [&](long k) {
+                hydro::ArrayLayout s = line;
+                for (size_t u = 0; u < s.units.size(); ++u) {
+                  const double shift = (u % 2 == 0 ? 1.0 : -1.0) * k * lo.stagger_step_m;
+                  s.units[u].x_m = std::clamp(line.units[u].x_m + shift, x_lo, x_hi);
+                }
+                return opt::EncodeSolverSummary(
+                    opt::SolveWithIpopt(problem, problem.Variables(s, config.pto.damping_n_m_s_rad),
+                                        config.global.ipopt));
+              },
+              [&](long done, long count, long, const std::string&) {
+                if (progress) progress({done, count, "layout optimisation starts"});
+              });
   for (int k = 0; k < lo.starts; ++k) {
-    if (progress) progress({k, lo.starts, "layout optimisation start " + std::to_string(k)});
-    hydro::ArrayLayout s = line;
-    for (size_t u = 0; u < s.units.size(); ++u) {
-      const double shift = (u % 2 == 0 ? 1.0 : -1.0) * k * lo.stagger_step_m;
-      s.units[u].x_m = std::clamp(line.units[u].x_m + shift, x_lo, x_hi);
-    }
-    const opt::SolverSummary sum = opt::SolveWithIpopt(
-        problem, problem.Variables(s, config.pto.damping_n_m_s_rad), config.global.ipopt);
+    const opt::SolverSummary sum = opt::DecodeSolverSummary(solved[k]);
     std::vector<double> flap_wh;
     double aep = NAN;
     if (sum.x.size() == problem.VariableCount() && problem.FlapEnergies(sum.x, &flap_wh)) {
@@ -354,24 +428,39 @@ Report ArrayLayoutReport(const StudyConfig& config, const ProgressCallback& prog
   const DeviceModel model = BuildDeviceModel(config, 1, 0.0);
   const hydro::Mode& pitch = model.modes.front();  // the hinge pitch (device_model.h's order)
   const double radius = hydro::CircumscribingRadius(model.mesh) * kRadiusMargin;
-  std::vector<hydro::BodyCharacteristics> flap(omegas.size());
+  std::vector<hydro::BodyCharacteristics> flap;
   const auto bem_start = std::chrono::steady_clock::now();
   const long total = static_cast<long>(omegas.size()) + 2;
+  const auto basis_at = [&](size_t w) {
+    return hydro::MakePartialWaveBasis(omegas[w], config.environment, config.interaction.max_order,
+                                       config.interaction.evanescent_modes);
+  };
+  // One block of the job's runner per frequency (issue 17), read back in frequency order.
+  const std::vector<std::string> solved =
+      RunnerOrSerial(ProcessBlockRunner())
+          .Run(
+              static_cast<long>(omegas.size()),
+              [&](long w) {
+                hydro::BemSummary s;
+                const hydro::BodyCharacteristics c =
+                    hydro::BodyCharacteristicsFromBem(model.mesh, {pitch}, config.environment,
+                                                      basis_at(w), radius, config.bem, nullptr, &s);
+                if (s.termination != hydro::Termination::kSuccess) {
+                  throw std::runtime_error(
+                      "BEM of the flap's characteristics at omega = " + FormatNumber(omegas[w]) +
+                      " rad/s failed: " + s.BriefReport());
+                }
+                return EncodeCharacteristics(c);
+              },
+              [&](long done, long, long index, const std::string&) {
+                if (progress) {
+                  progress(
+                      {done, total,
+                       "flap characteristics omega=" + FormatNumber(omegas[index], 4) + " rad/s"});
+                }
+              });
   for (size_t w = 0; w < omegas.size(); ++w) {
-    if (progress) {
-      progress({static_cast<long>(w), total,
-                "flap characteristics omega=" + FormatNumber(omegas[w], 4) + " rad/s"});
-    }
-    hydro::BemSummary s;
-    flap[w] = hydro::BodyCharacteristicsFromBem(
-        model.mesh, {pitch}, config.environment,
-        hydro::MakePartialWaveBasis(omegas[w], config.environment, config.interaction.max_order,
-                                    config.interaction.evanescent_modes),
-        radius, config.bem, nullptr, &s);
-    if (s.termination != hydro::Termination::kSuccess) {
-      throw std::runtime_error("BEM of the flap's characteristics at omega = " +
-                               FormatNumber(omegas[w]) + " rad/s failed: " + s.BriefReport());
-    }
+    flap.push_back(DecodeCharacteristics(solved[w], basis_at(w)));
   }
   const double bem_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - bem_start).count();
@@ -425,8 +514,8 @@ Report ArrayLayoutReport(const StudyConfig& config, const ProgressCallback& prog
       {"single_flap_aep_gwh", e_single / 1e9, "GWh", "annual energy of the flap alone"},
       {"q_min", *q_lo, "-", "lowest q-factor of a flap"},
       {"q_max", *q_hi, "-", "highest q-factor of a flap"},
-      {"bem_characteristics_s", bem_s, "s", "wall time of the flap's BEM characteristics", false},
-      {"interaction_and_aep_s", solve_s, "s",
+      {"bem_characteristics_time_s", bem_s, "s", "wall time of the flap's BEM characteristics", false},
+      {"interaction_and_aep_time_s", solve_s, "s",
        "wall time of the interaction model and the irregular AEP (array and isolated flap)", false},
       {"climate_bins", static_cast<double>(array.bins), "-",
        "(Hs, Te) bins of the climate with occurrence > 0", false},

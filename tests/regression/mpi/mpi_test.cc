@@ -212,6 +212,20 @@ TEST(Mpi, TheOptimumSeparationStudyOnTwoAndThreeRanksGivesTheSerialReportBitForB
   }
 }
 
+// Issue 17 with issue 14's layout search: the flap's characteristics (a block per frequency) and
+// the layout optimisation's Ipopt starts (a block per start) shared out over two ranks give the
+// serial report, optimum included.
+TEST(Mpi, TheArrayLayoutStudyAndItsLayoutSearchOnTwoRanksGiveTheSerialReportBitForBit) {
+  const fs::path root = Scratch("mpi_array_layout");
+  const CliResult serial =
+      RunStudy(root / "serial", "array_layout.toml", kCoarseArrayLayoutOptimisation, 0);
+  ASSERT_EQ(serial.exit_code, 0) << serial.output;
+  const fs::path dir = root / "np2";
+  const CliResult r = RunStudy(dir, "array_layout.toml", kCoarseArrayLayoutOptimisation, 2);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GE(ExpectSameReport(root / "serial" / "out", dir / "out"), 2);
+}
+
 TEST(Mpi, AnErrorOnRankZeroAloneEndsTheWholeJobWithItsExitCode) {
   // Rank 0 alone opens the output folder, and finds it taken; the other rank is already waiting
   // for blocks and must not be left waiting.

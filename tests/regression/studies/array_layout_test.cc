@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tests/regression/studies/cli_runner.h"
+#include "tests/regression/studies/coarse_settings.h"
 
 namespace {
 
@@ -76,10 +77,7 @@ TEST(ArrayLayoutStudy, OnePlatformFromTheInteractionModelMatchesTheFullBemPair) 
 
 // The layout optimisation at a coarse setting: two dual-flap platforms, partial waves to order 3
 // with 1 evanescent mode, 10 frequencies, Ipopt from two starts (the line and the staggered one).
-constexpr char kCoarseOptimisation[] =
-    " --set layout.units=2 --set interaction.max_order=3 --set interaction.evanescent_modes=1"
-    " --set aep.irregular_frequencies=10 --set layout_optimise.starts=2"
-    " --set ipopt.max_iterations=60 --set ipopt.tolerance=1e-6";
+constexpr const char* kCoarseOptimisation = kCoarseArrayLayoutOptimisation;
 
 TEST(ArrayLayoutStudy, CoarseLayoutOptimisationPinsItsOptimum) {
   // Golden values: flapfarm 599d593 at kCoarseOptimisation, 2026-12-24: the staggered start

@@ -27,6 +27,14 @@ inline constexpr char kCoarseOptimumSeparation[] =
     "--set optimum_separation.scan_points=39 "
     "--set global.max_evaluations=100 --set global.local_starts=2";
 
+// The array_layout study's coarse layout search: two platforms, partial waves to order 3 with one
+// evanescent mode, 10 frequencies, two Ipopt starts (its serial golden optimum in
+// array_layout_test.cc; the same run on two ranks in tests/regression/mpi).
+inline constexpr char kCoarseArrayLayoutOptimisation[] =
+    " --set layout.units=2 --set interaction.max_order=3 --set interaction.evanescent_modes=1"
+    " --set aep.irregular_frequencies=10 --set layout_optimise.starts=2"
+    " --set ipopt.max_iterations=60 --set ipopt.tolerance=1e-6";
+
 }  // namespace flapfarm_regression
 
 #endif  // FLAPFARM_TESTS_REGRESSION_STUDIES_COARSE_SETTINGS_H_
