@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "base/block_runner.h"
 #include "base/error.h"
 #include "hydro/database/floating_system.h"
 #include "hydro/mesh/floating_platform.h"
@@ -189,7 +190,10 @@ Report FloatingOptimiseReport(const StudyConfig& config, const ProgressCallback&
                       ") at the centre: " + t.BriefReport() + ".");
   }
   const opt::ScalarisedProblem weighted(problem, opt::Scalarisation::Weighted(w3, s3));
-  const opt::GlobalSummary global = opt::SolveGlobal(weighted, config.global);
+  // The local starts and the fronts' anchors and chains are blocks of the job's runner (issue 17).
+  opt::GlobalOptions global_options = config.global;
+  global_options.runner = ProcessBlockRunner();
+  const opt::GlobalSummary global = opt::SolveGlobal(weighted, global_options);
   ReportTable starts{
       "local_starts",
       "Ipopt polish from the global pass's best distinct points (failed ones "
@@ -229,6 +233,7 @@ Report FloatingOptimiseReport(const StudyConfig& config, const ProgressCallback&
   std::vector<ReportTable> fronts;
   auto front = [&](int bounded, const std::string& name, const std::string& what) {
     opt::ParetoOptions po = config.pareto;
+    po.runner = ProcessBlockRunner();
     const opt::ParetoFront f =
         opt::EpsilonConstraintFront(problem, opt::kFloatingNegativeAep, {bounded}, x_opt, po);
     ReportTable t{name,
