@@ -185,16 +185,6 @@ struct Unknowns {
   int wetted = 0;  // the first `wetted` unknowns are wetted panels
 };
 
-// True when every vertex of p lies on the sea bed z = -depth (within 1e-5 depth, for meshes
-// stored in single precision): a face resting on the bed, not wetted.
-bool OnSeaBed(const Panel& p, double depth) {
-  if (!std::isfinite(depth)) return false;
-  for (int k = 0; k < p.vertex_count; ++k) {
-    if (std::fabs(p.vertices[k].z() + depth) > 1e-5 * depth) return false;
-  }
-  return true;
-}
-
 Unknowns CollectUnknowns(const Mesh& mesh, const BemOptions& options, double depth) {
   Unknowns u;
   for (size_t b = 0; b < mesh.bodies.size(); ++b) {
@@ -402,6 +392,24 @@ struct BemCache::Data {
     return true;
   }
 };
+
+bool OnSeaBed(const Panel& p, double depth) {
+  if (!std::isfinite(depth)) return false;
+  for (int k = 0; k < p.vertex_count; ++k) {
+    if (std::fabs(p.vertices[k].z() + depth) > 1e-5 * depth) return false;
+  }
+  return true;
+}
+
+std::vector<WettedPanel> WettedPanels(const Mesh& mesh, double depth) {
+  std::vector<WettedPanel> out;
+  for (size_t b = 0; b < mesh.bodies.size(); ++b) {
+    for (const Panel& p : mesh.bodies[b].panels) {
+      if (!OnSeaBed(p, depth)) out.push_back({&p, static_cast<int>(b)});
+    }
+  }
+  return out;
+}
 
 BemCache::BemCache() = default;
 BemCache::~BemCache() = default;

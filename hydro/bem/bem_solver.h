@@ -163,6 +163,20 @@ class BemCache {
   int builds = 0;              // how often the Rankine parts were assembled (for tests)
 };
 
+// True when every vertex of p lies on the sea bed z = -depth (within 1e-5 depth, for meshes
+// stored in single precision): a face resting on the bed, not wetted, so not an unknown of the
+// BEM. Always false in deep water (depth = inf).
+bool OnSeaBed(const Panel& p, double depth);
+
+// The wetted panels of `mesh` (every panel not OnSeaBed), body after body, with their body index:
+// the surface the post-processing integrals (Kochin functions, interaction characteristics) run
+// over, as SolveFrequency's unknowns do.
+struct WettedPanel {
+  const Panel* panel = nullptr;
+  int body = 0;
+};
+std::vector<WettedPanel> WettedPanels(const Mesh& mesh, double depth);
+
 // Solves the radiation and diffraction problems of `mesh` at omega [rad/s] for every mode and
 // every heading [rad], in deep water (environment.depth_m = inf, InfiniteDepthGreen) or finite
 // depth (FiniteDepthGreen, finite-depth incident wave). Bad input (no panels, a mode's body out

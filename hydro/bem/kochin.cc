@@ -12,30 +12,6 @@ namespace {
 using Complex = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
 
-// As bem_solver.cc: a panel whose every vertex lies on the sea bed is not wetted (not an unknown).
-bool OnSeaBed(const Panel& p, double depth) {
-  if (!std::isfinite(depth)) return false;
-  for (int k = 0; k < p.vertex_count; ++k) {
-    if (std::fabs(p.vertices[k].z() + depth) > 1e-5 * depth) return false;
-  }
-  return true;
-}
-
-struct WettedPanel {
-  const Panel* panel;
-  int body;
-};
-
-std::vector<WettedPanel> WettedPanels(const Mesh& mesh, double depth) {
-  std::vector<WettedPanel> out;
-  for (size_t b = 0; b < mesh.bodies.size(); ++b) {
-    for (const Panel& p : mesh.bodies[b].panels) {
-      if (!OnSeaBed(p, depth)) out.push_back({&p, static_cast<int>(b)});
-    }
-  }
-  return out;
-}
-
 // int_{-h}^0 Z^2 dz [m].
 double ProfileNorm(double k, double depth) {
   if (!std::isfinite(depth)) return 0.5 / k;

@@ -13,29 +13,6 @@ namespace {
 
 using Cd = std::complex<double>;
 
-// As bem_solver.cc and kochin.cc: a panel whose every vertex lies on the sea bed is not wetted.
-bool OnSeaBed(const Panel& p, double depth) {
-  for (int k = 0; k < p.vertex_count; ++k) {
-    if (std::fabs(p.vertices[k].z() + depth) > 1e-5 * depth) return false;
-  }
-  return true;
-}
-
-struct WettedPanel {
-  const Panel* panel;
-  int body;
-};
-
-std::vector<WettedPanel> WettedPanels(const Mesh& mesh, double depth) {
-  std::vector<WettedPanel> out;
-  for (size_t b = 0; b < mesh.bodies.size(); ++b) {
-    for (const Panel& p : mesh.bodies[b].panels) {
-      if (!OnSeaBed(p, depth)) out.push_back({&p, static_cast<int>(b)});
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 double CircumscribingRadius(const Mesh& mesh) {
